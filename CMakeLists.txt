@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(hdStylized VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(HDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HDS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(Dependencies)
+
+# The shared assets (external USD/glTF scenes, the thesis) live beside the checkout.
+set(HDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder")
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(HDS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Source folders reach each other as <schemas/...>, <shading/...>, <delegate/...>.
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(schemas)
+add_subdirectory(shading)
+add_subdirectory(delegate)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

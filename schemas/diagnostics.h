@@ -1,0 +1,50 @@
+#pragma once
+// Errors and warnings a user can cause, reported with where they come from.
+// Library code never aborts: it records a Diagnostic and returns.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hds {
+
+struct SourceLocation {
+  std::string file;  // layer path as opened (or the glTF file)
+  int line = 0;      // 1-based; 0 when unknown
+  int column = 0;    // 1-based; 0 when unknown
+  std::string prim;  // prim path, when the problem belongs to a prim
+};
+
+struct Diagnostic {
+  enum class Severity { Warning, Error };
+  Severity severity = Severity::Error;
+  SourceLocation where;
+  std::string message;  // what was found and what was expected
+
+  // "file:line:col: error: <prim>: message"
+  std::string Format() const;
+};
+
+// Collects diagnostics; warnings with the same text are kept once.
+class Diagnostics {
+ public:
+  void Error(SourceLocation where, std::string message);
+  void Warning(SourceLocation where, std::string message);
+  bool HasErrors() const;
+  const std::vector<Diagnostic>& All() const { return items_; }
+  std::vector<Diagnostic> Errors() const;
+  std::vector<Diagnostic> Warnings() const;
+  void Append(const Diagnostics& other);
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+// Thrown only inside the library (e.g. by the parser) and caught at its API boundary,
+// where it becomes a Diagnostic. Never escapes a public function.
+struct ParseError : std::runtime_error {
+  SourceLocation where;
+  ParseError(SourceLocation w, const std::string& what) : std::runtime_error(what), where(std::move(w)) {}
+};
+
+}  // namespace hds

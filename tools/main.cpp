@@ -1,0 +1,40 @@
+// hdstylized: render, inspect, paint and benchmark stylized USD stages.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "tools/commands.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: hdstylized <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  render STAGE -o OUT   render frames of a stage (EXR/PNG); --help for options\n"
+    "  inspect STAGE         print the composed prim tree, materials, animation, warnings\n"
+    "  paint STAGE ...       apply lighting-offset brush strokes, write an offsets layer\n"
+    "  bench [accuracy]      run the benchmarks (Google Benchmark) or the accuracy report\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const char* command = argv[1];
+  try {
+    if (!std::strcmp(command, "render")) return hds::RunRender(argc - 1, argv + 1);
+    if (!std::strcmp(command, "inspect")) return hds::RunInspect(argc - 1, argv + 1);
+    if (!std::strcmp(command, "paint")) return hds::RunPaint(argc - 1, argv + 1);
+    if (!std::strcmp(command, "bench")) return hds::RunBench(argc - 1, argv + 1);
+  } catch (const std::exception& e) {
+    // Library code reports through Diagnostics; this only catches what must never happen
+    // (allocation failure), so the user still gets one line and exit 1, not an abort.
+    std::fprintf(stderr, "hdstylized %s: error: %s\n", command, e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "hdstylized: unknown command '%s'\n\n%s", command, kUsage);
+  return 2;
+}

@@ -1,0 +1,98 @@
+#pragma once
+// Uniform subdivision of a mesh cage with OpenSubdiv (Far): topology refined and stencil
+// tables built once per topology, per-frame refinement as weighted sums, a triangle draw
+// mesh with face-varying seams split into separate draw vertices, smooth/limit normals and
+// limit positions. Independent of USD and GL: the caller passes plain topology and floats.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "schemas/mesh.h"
+
+namespace hds {
+
+// How vertex/varying/face-varying data reaches the finest level each frame.
+enum class RefinementPath {
+  Stencils,     // Far::StencilTable built once in Build (slow build, fastest per frame)
+  LevelByLevel  // Far::PrimvarRefiner level by level per call (no build cost)
+};
+
+struct RefinerInput {
+  MeshTopology topology;
+  int level = 2;               // uniform refinement level (0 = the cage); scheme none: always 0
+  int coarseVertexCount = -1;  // number of points; -1: 1 + the largest index
+  // Per face-varying channel (st, faceVarying normals, ...): one value index per face-vertex,
+  // in faceVertexIndices layout. Channel c's coarse data has 1 + max(index) values.
+  std::vector<std::vector<int>> faceVaryingIndices;
+  RefinementPath path = RefinementPath::Stencils;
+};
+
+class MeshRefiner {
+ public:
+  MeshRefiner();
+  ~MeshRefiner();
+  MeshRefiner(MeshRefiner&&) noexcept;
+  MeshRefiner& operator=(MeshRefiner&&) noexcept;
+
+  // Refines the topology and builds the stencil tables and the draw mesh. Topology that is
+  // invalid or that OpenSubdiv rejects returns false with a message in *error (the caller
+  // names the prim); the refiner is then empty.
+  bool Build(const RefinerInput& in, std::string* error);
+  bool IsBuilt() const;
+
+  int Level() const;  // the effective level (0 for scheme none)
+  int CoarseVertexCount() const;
+  int RefinedVertexCount() const;
+  int CoarseFaceCount() const;
+  int FaceVaryingChannelCount() const;
+  int CoarseFaceVaryingValueCount(int channel) const;
+  int RefinedFaceVaryingValueCount(int channel) const;
+
+  // `width` floats per coarse vertex -> per refined vertex (points, vertex primvars).
+  void RefineVertex(const float* coarse, int width, std::vector<float>* refined) const;
+  // Varying primvars: linear interpolation over the refined faces.
+  void RefineVarying(const float* coarse, int width, std::vector<float>* refined) const;
+  // `width` floats per coarse value of `channel` -> per refined value of that channel.
+  void RefineFaceVarying(int channel, const float* coarseValues, int width,
+                         std::vector<float>* refined) const;
+  // `width` floats per coarse face -> per triangle of Triangles().
+  void RefineUniform(const float* perCoarseFace, int width, std::vector<float>* perTriangle) const;
+
+  // The draw mesh: 3 draw-vertex indices per triangle, counter-clockwise seen from outside
+  // (leftHanded meshes are flipped). Hole faces produce no triangles. Without face-varying
+  // channels a draw vertex is a refined vertex; with them it is a unique (refined vertex,
+  // one value per channel) tuple, so seams get one draw vertex per side.
+  const std::vector<uint32_t>& Triangles() const;
+  const std::vector<int>& TriangleCoarseFace() const;  // per triangle: its coarse face
+  int DrawVertexCount() const;
+  const std::vector<int>& DrawVertexRefinedVertex() const;                // per draw vertex
+  const std::vector<int>& DrawVertexFaceVaryingValue(int channel) const;  // per draw vertex
+  // Per refined vertex -> per draw vertex (positions, normals, vertex/varying primvars).
+  void GatherVertexToDraw(const std::vector<float>& perRefinedVertex, int width,
+                          std::vector<float>* perDrawVertex) const;
+  // Per refined value of `channel` -> per draw vertex.
+  void GatherFaceVaryingToDraw(int channel, const std::vector<float>& perRefinedValue, int width,
+                               std::vector<float>* perDrawVertex) const;
+
+  // Unit normals per refined vertex for refined positions (3 floats each): limit normals
+  // (cross product of the limit tangents) for catmullClark and loop, area-weighted face
+  // normals of the refined triangles for bilinear and none, and wherever the limit tangents
+  // degenerate. Zero-area neighbourhoods take a neighbour's normal, never NaN.
+  void ComputeNormals(const std::vector<float>& refinedPositions,
+                      std::vector<float>* normals) const;
+  bool HasLimitNormals() const;
+
+  // Limit-surface positions of the refined vertices (3 floats each) for coarse points: the
+  // point of the limit surface each drawn vertex converges to. Optional tangents likewise.
+  void LimitPositions(const float* coarsePoints, std::vector<float>* limit,
+                      std::vector<float>* tangent1 = nullptr,
+                      std::vector<float>* tangent2 = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hds

@@ -27,7 +27,8 @@ struct ListOp {
   std::vector<T> added;    // legacy `add`
   std::vector<T> ordered;  // legacy `reorder`
   bool IsEmpty() const {
-    return !isExplicit && prepended.empty() && appended.empty() && deleted.empty() && added.empty();
+    return !isExplicit && prepended.empty() && appended.empty() && deleted.empty() &&
+           added.empty() && ordered.empty();
   }
   // Applies this op over `weaker` (already composed), returning the result.
   std::vector<T> ApplyTo(const std::vector<T>& weaker) const;
@@ -44,6 +45,10 @@ struct Reference {
     return assetPath == o.assetPath && primPath == o.primPath;
   }
 };
+
+// Defined in layer.cpp for the two list item types layers use.
+extern template struct ListOp<std::string>;
+extern template struct ListOp<Reference>;
 
 enum class Specifier { Def, Over, Class };
 enum class Variability { Varying, Uniform };
@@ -77,7 +82,7 @@ struct PrimSpec {
   // variantSets: set name -> variant name -> the variant's contents (a PrimSpec with the same
   // path as this prim; its children and properties are this prim's under that variant).
   std::map<std::string, std::map<std::string, std::unique_ptr<PrimSpec>>> variantSets;
-  std::vector<PropertySpec> properties;  // in authored order
+  std::vector<PropertySpec> properties;             // in authored order
   std::vector<std::unique_ptr<PrimSpec>> children;  // in authored order
   int line = 0;
 
@@ -90,9 +95,9 @@ struct PrimSpec {
 struct Layer {
   std::string identifier;  // path the layer was opened from (or a name for anonymous layers)
   Dictionary metadata;     // all layer metadata as authored (doc, upAxis, customLayerData, ...)
-  std::vector<std::string> subLayers;  // as authored, unresolved; strongest first
+  std::vector<std::string> subLayers;      // as authored, unresolved; strongest first
   std::vector<Reference> subLayerOffsets;  // parallel to subLayers (offset/scale only)
-  PrimSpec pseudoRoot;                 // root prims are its children
+  PrimSpec pseudoRoot;                     // root prims are its children
 
   // Convenience reads of well-known layer metadata (empty/NaN-free fallbacks).
   std::string DefaultPrim() const;

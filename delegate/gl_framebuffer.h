@@ -1,0 +1,85 @@
+#pragma once
+// An offscreen framebuffer: N color textures of chosen internal formats plus an optional
+// DEPTH_COMPONENT32F texture. A surfaceless EGL context has no default framebuffer, so every
+// pass draws into one of these.
+
+#include <epoxy/gl.h>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace hds {
+
+class GlFramebuffer {
+ public:
+  // Pass as `attachment` to ReadPixels for the depth texture.
+  static constexpr int kDepthAttachment = -1;
+
+  GlFramebuffer() = default;
+  ~GlFramebuffer();
+  GlFramebuffer(GlFramebuffer&& other) noexcept;
+  GlFramebuffer& operator=(GlFramebuffer&& other) noexcept;
+  GlFramebuffer(const GlFramebuffer&) = delete;
+  GlFramebuffer& operator=(const GlFramebuffer&) = delete;
+
+  // Color attachment i gets colorFormats[i] (GL_RGBA8, GL_RGBA16F, GL_RGBA32F, GL_R32F, GL_RG16F,
+  // GL_R32UI, GL_R32I, ...). Textures use NEAREST filtering and clamp-to-edge so later passes
+  // can sample them texel-exactly. Replaces what this object held. On failure (bad size, too
+  // many attachments, incomplete framebuffer) returns false, holds nothing and fills `error`.
+  bool Create(int width, int height, const std::vector<GLenum>& colorFormats, bool withDepth,
+              std::string* error);
+
+  bool IsValid() const { return fbo_ != 0; }
+  int Width() const { return width_; }
+  int Height() const { return height_; }
+  GLuint Id() const { return fbo_; }
+  int ColorCount() const { return int(colors_.size()); }
+  GLuint ColorTexture(int index) const { return colors_.at(index); }
+  GLenum ColorFormat(int index) const { return formats_.at(index); }
+  GLuint DepthTexture() const { return depth_; }
+
+  // Binds as GL_FRAMEBUFFER with every color attachment drawn and sets the viewport.
+  void Bind() const;
+
+  // Clears one color attachment; use the overload that matches the format's kind
+  // (float/normalized, unsigned integer, signed integer).
+  void ClearColor(int index, const glm::vec4& value) const;
+  void ClearColorUint(int index, const glm::uvec4& value) const;
+  void ClearColorInt(int index, const glm::ivec4& value) const;
+  void ClearDepth(float depth = 1.0f) const;
+
+  // Reads an attachment (or kDepthAttachment) as `format`/`type` (e.g. GL_RGBA/GL_FLOAT,
+  // GL_RED_INTEGER/GL_UNSIGNED_INT, GL_DEPTH_COMPONENT/GL_FLOAT) into `out`, tightly packed,
+  // rows top-down (row 0 is the top of the image, unlike glReadPixels). False with `error` for
+  // an unknown attachment, a format/type this does not size, or a GL error.
+  bool ReadPixels(int attachment, GLenum format, GLenum type, std::vector<uint8_t>* out,
+                  std::string* error) const;
+  template <class T>
+  bool ReadPixels(int attachment, GLenum format, GLenum type, std::vector<T>* out,
+                  std::string* error) const {
+    std::vector<uint8_t> bytes;
+    if (!ReadPixels(attachment, format, type, &bytes, error)) return false;
+    out->resize(bytes.size() / sizeof(T));
+    std::copy(bytes.begin(), bytes.begin() + out->size() * sizeof(T),
+              reinterpret_cast<uint8_t*>(out->data()));
+    return true;
+  }
+
+ private:
+  void Release();
+
+  GLuint fbo_ = 0;
+  GLuint depth_ = 0;
+  std::vector<GLuint> colors_;
+  std::vector<GLenum> formats_;
+  int width_ = 0;
+  int height_ = 0;
+};
+
+// "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT", "GL_RGBA32F", "GL_INVALID_ENUM"...: GL enums by name
+// for error messages; hex for values this does not know.
+std::string GlEnumName(GLenum value);
+
+}  // namespace hds

@@ -1,0 +1,38 @@
+#pragma once
+// The image-space edge field (thesis 5.6.1): from the g-buffer's depth, normal and material
+// id, the distance d_E of every pixel to the nearest dissimilar pixel (Eq. 5.9), up to the
+// widest field any material asks for; each material's shader turns it into
+// E = max(0, 1 - d_E / w) with its own width (Eq. 5.10). Two methods: the thesis's sparse
+// sampling with M samples, and an exact separable distance transform over the dissimilarity
+// seeds (pixels with a dissimilar 4-neighbour), windowed to the width.
+
+#include <string>
+
+#include "delegate/gl_framebuffer.h"
+#include "delegate/image_pass.h"
+#include "delegate/render_request.h"
+#include "delegate/shader_cache.h"
+#include "schemas/render_settings.h"
+
+namespace hds {
+
+class EdgeFieldPass {
+ public:
+  // geometry: RGBA32F (view normal, view depth); material: R32F (id, -1 = background).
+  // Leaves d_E (R32F, pixels; widthPixels + 1 where nothing is in reach) in distance().
+  // Returns false with `error` when a program fails.
+  bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
+           int width, int height, float widthPixels, const EdgeFieldSettings& settings,
+           EdgeFieldMethod method, int samples, std::string* error);
+  GLuint distance() const { return field_.ColorTexture(0); }
+  const GlFramebuffer& distanceTarget() const { return field_; }
+  // Names of the GPU passes the last Run executed.
+  const std::vector<std::string>& passNames() const { return passNames_; }
+
+ private:
+  bool Ensure(GlFramebuffer& fb, int width, int height, std::string* error);
+  GlFramebuffer seeds_, rows_, field_;
+  std::vector<std::string> passNames_;
+};
+
+}  // namespace hds

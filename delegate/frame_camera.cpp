@@ -1,0 +1,80 @@
+#include "delegate/frame_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace hds {
+
+namespace {
+
+FrameCamera FromCameraData(const CameraData& data, double aspect) {
+  FrameCamera c;
+  c.path = data.path;
+  c.view = glm::mat4(data.ViewMatrix());
+  c.projection = glm::mat4(data.ProjectionMatrix(aspect));
+  c.position = glm::vec3(data.worldTransform[3]);
+  c.orthographic = data.orthographic;
+  c.clipping = glm::vec2(data.clippingRange);
+  return c;
+}
+
+// A camera on the stage's front axis (+Z for Y-up, -Y for Z-up) fitting the bounds' sphere.
+FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
+  glm::dvec3 lo, hi;
+  if (!delegate.ComputeStageBounds(&lo, &hi)) {
+    lo = glm::dvec3(-1.0);
+    hi = glm::dvec3(1.0);
+  }
+  const glm::vec3 center = glm::vec3((lo + hi) * 0.5);
+  const float radius = std::max(1e-6f, float(glm::length(hi - lo)) * 0.5f);
+  const float fovY = glm::radians(30.0f);
+  const float fitFov = aspect < 1.0 ? 2.0f * std::atan(std::tan(fovY * 0.5f) * float(aspect)) : fovY;
+  const float distance = radius / std::sin(fitFov * 0.5f) * 1.05f;
+  const bool zUp = delegate.stage().upAxis() == 'Z';
+  const glm::vec3 front = zUp ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 up = zUp ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  FrameCamera c;
+  c.position = center + front * distance;
+  c.view = glm::lookAt(c.position, center, up);
+  c.clipping = glm::vec2(std::max(distance - radius * 1.5f, distance * 1e-3f), distance + radius * 1.5f);
+  c.projection = glm::perspective(fovY, float(aspect), c.clipping.x, c.clipping.y);
+  return c;
+}
+
+}  // namespace
+
+bool ChooseFrameCamera(const RenderIndex& index, SceneDelegate& delegate,
+                       const std::string& requestedPath, double aspect, FrameCamera* camera,
+                       Diagnostics& diag) {
+  const auto& cameras = index.cameras();
+  if (!requestedPath.empty()) {
+    auto it = cameras.find(requestedPath);
+    if (it == cameras.end()) {
+      diag.Error({}, "camera '" + requestedPath + "' is not a Camera prim of the stage" +
+                         (cameras.empty() ? " (the stage has no cameras)"
+                                          : " (first camera: " + cameras.begin()->first + ")"));
+      return false;
+    }
+    *camera = FromCameraData(it->second, aspect);
+    return true;
+  }
+  if (index.settings() && !index.settings()->cameraPath.empty()) {
+    auto it = cameras.find(index.settings()->cameraPath);
+    if (it != cameras.end()) {
+      *camera = FromCameraData(it->second, aspect);
+      return true;
+    }
+    diag.Warning({}, "render settings camera '" + index.settings()->cameraPath +
+                         "' is not a camera; using another");
+  }
+  if (!cameras.empty()) {
+    *camera = FromCameraData(cameras.begin()->second, aspect);
+    return true;
+  }
+  *camera = FrameBounds(delegate, aspect);
+  return true;
+}
+
+}  // namespace hds

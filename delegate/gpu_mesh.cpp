@@ -1,0 +1,63 @@
+#include "delegate/gpu_mesh.h"
+
+namespace hds {
+
+namespace {
+
+// Same size: update in place; else reallocate. Returns bytes sent.
+size_t Upload(GLuint buffer, size_t* currentSize, const void* data, size_t bytes) {
+  if (bytes == *currentSize) {
+    glNamedBufferSubData(buffer, 0, GLsizeiptr(bytes), data);
+  } else {
+    glNamedBufferData(buffer, GLsizeiptr(bytes), data, GL_DYNAMIC_DRAW);
+    *currentSize = bytes;
+  }
+  return bytes;
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh() {
+  glCreateVertexArrays(1, &vao_);
+  glCreateBuffers(int(DrawAttribute::Count), buffers_);
+  glCreateBuffers(1, &indexBuffer_);
+  glVertexArrayElementBuffer(vao_, indexBuffer_);
+}
+
+GpuMesh::~GpuMesh() {
+  glDeleteBuffers(int(DrawAttribute::Count), buffers_);
+  glDeleteBuffers(1, &indexBuffer_);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+size_t GpuMesh::Update(const MeshDrawData& data, uint32_t changed) {
+  size_t bytes = 0;
+  for (int a = 0; a < int(DrawAttribute::Count); ++a) {
+    if (!(changed & (1u << a))) continue;
+    const std::vector<float>& values = data.attributes[a];
+    const int width = AttributeWidth(DrawAttribute(a));
+    if (values.empty()) {
+      // Not authored: the shader reads the constant value.
+      glDisableVertexArrayAttrib(vao_, a);
+      continue;
+    }
+    bytes += Upload(buffers_[a], &sizes_[a], values.data(), values.size() * sizeof(float));
+    glVertexArrayVertexBuffer(vao_, a, buffers_[a], 0, GLsizei(width * sizeof(float)));
+    glVertexArrayAttribFormat(vao_, a, width, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_, a, a);
+    glEnableVertexArrayAttrib(vao_, a);
+  }
+  if (changed & (1u << 31)) {
+    bytes += Upload(indexBuffer_, &indexSize_, data.indices.data(),
+                    data.indices.size() * sizeof(uint32_t));
+  }
+  return bytes;
+}
+
+void GpuMesh::Draw(uint32_t first, uint32_t count) const {
+  glBindVertexArray(vao_);
+  glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(uintptr_t(first) * sizeof(uint32_t)));
+}
+
+}  // namespace hds

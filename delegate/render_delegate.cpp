@@ -1,0 +1,368 @@
+#include "delegate/render_delegate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "delegate/shading_uniforms.h"
+#include "delegate/sprim_material.h"
+
+namespace hds {
+
+namespace {
+
+constexpr int kMaxLights = 8;
+
+// Milliseconds of GPU work since `start`, waiting for the GPU to finish it.
+double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Color target formats of the shading pass: color, then the AOVs when asked for.
+std::vector<GLenum> ShadeFormats(const RenderRequest& r, bool aovs) {
+  std::vector<GLenum> formats = {r.precision == ColorPrecision::Float16 ? GLenum(GL_RGBA16F)
+                                                                         : GLenum(GL_RGBA32F)};
+  if (aovs) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_R32F});
+  return formats;
+}
+
+bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& formats, bool depth,
+                  std::string* error) {
+  if (fb.IsValid() && fb.Width() == w && fb.Height() == h && fb.ColorCount() == int(formats.size())) {
+    bool same = true;
+    for (size_t i = 0; i < formats.size(); ++i) same = same && fb.ColorFormat(int(i)) == formats[i];
+    if (same && (fb.DepthTexture() != 0) == depth) return true;
+  }
+  return fb.Create(w, h, formats, depth, error);
+}
+
+}  // namespace
+
+struct RenderDelegate::FrameSetup {
+  const RenderRequest* request = nullptr;
+  int width = 0, height = 0;  // output resolution
+  int factor = 1;             // supersampling: factor × factor samples per pixel
+  int internalWidth = 0, internalHeight = 0;
+  FrameCamera camera;
+  glm::dvec3 eye = glm::dvec3(0);  // drawing happens relative to the eye (precision far out)
+  glm::mat4 viewProjection = glm::mat4(1.0f);  // of eye-relative world positions
+  glm::mat4 viewRotation = glm::mat4(1.0f);
+  std::vector<sl::ShadingLight> lights;
+  bool edgeField = false;
+  bool aovs = false;
+  EdgeFieldSettings edgeSettings;
+  std::map<std::string, float> materialIds;  // g-buffer ids, background -1
+};
+
+std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
+  std::unique_ptr<RenderDelegate> rd(new RenderDelegate());
+  rd->context_ = EglContext::Create(error);
+  if (!rd->context_) return nullptr;
+  rd->shaders_ = std::make_unique<ShaderCache>();
+  rd->image_ = std::make_unique<ImagePass>();
+  rd->edgeField_ = std::make_unique<EdgeFieldPass>();
+  return rd;
+}
+
+RenderDelegate::~RenderDelegate() {
+  // GL objects go before the context that owns them.
+  gpuMeshes_.clear();
+  textures_.clear();
+  geometryBuffer_ = GlFramebuffer();
+  shadeTarget_ = GlFramebuffer();
+  resolveTarget_ = GlFramebuffer();
+  edgeField_.reset();
+  image_.reset();
+  shaders_.reset();
+}
+
+void RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
+  for (const auto& [path, mesh] : index.meshes()) {
+    if (!mesh->IsValid()) continue;
+    std::unique_ptr<GpuMesh>& gpu = gpuMeshes_[path];
+    uint32_t changed = mesh->changedAttributes();
+    if (!gpu) {
+      gpu = std::make_unique<GpuMesh>();
+      changed = ~0u;
+    }
+    if (changed) stats.uploadedBytes += gpu->Update(mesh->drawData(), changed);
+    const_cast<MeshPrim&>(*mesh).ClearChanged();
+  }
+}
+
+const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRole role,
+                                             Diagnostics& diag, FrameStats& stats) {
+  if (path.empty()) return nullptr;
+  const std::string key = (role == TextureRole::Color ? "color:" : "data:") + path;
+  auto it = textures_.find(key);
+  if (it != textures_.end()) return it->second.get();
+  std::unique_ptr<GpuTexture>& slot = textures_[key];
+  if (std::optional<Texture> texture = Texture::Load(path, role, diag)) {
+    slot = std::make_unique<GpuTexture>(*texture);
+    stats.uploadedBytes += slot->bytes();
+  }
+  return slot.get();  // null (and kept null) for a texture that failed to load
+}
+
+bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame,
+                                        std::string* error) {
+  if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight,
+                    {GL_RGBA32F, GL_R32F}, true, error))
+    return false;
+  const GlProgram* program =
+      shaders_->Get("pass_mesh.vert.glsl", "pass_gbuffer.frag.glsl", {}, error);
+  if (!program) return false;
+  geometryBuffer_.Bind();
+  geometryBuffer_.ClearColor(0, glm::vec4(0.0f));
+  geometryBuffer_.ClearColor(1, glm::vec4(-1.0f));
+  geometryBuffer_.ClearDepth();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  program->Use();
+  program->SetUniform("uViewProjection", frame.viewProjection);
+  program->SetUniform("uView", frame.viewRotation);
+  program->SetUniform("uEye", glm::vec3(0.0f));
+  program->SetUniform("uViewForward", -glm::vec3(glm::inverse(frame.viewRotation)[2]));
+  program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+  for (const auto& [path, mesh] : index.meshes()) {
+    if (!mesh->IsValid() || !mesh->IsVisible()) continue;
+    const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh->worldTransform();
+    program->SetUniform("uModel", glm::mat4(model));
+    program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
+    const MeshDrawData& draw = mesh->drawData();
+    for (int a = 0; a < int(DrawAttribute::Count); ++a)
+      if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
+    for (const MaterialRange& range : draw.ranges) {
+      auto id = frame.materialIds.find(range.materialPath);
+      program->SetUniform("uMaterialId", id == frame.materialIds.end() ? 0.0f : id->second);
+      gpuMeshes_.at(path)->Draw(range.firstIndex, range.indexCount);
+    }
+  }
+  return true;
+}
+
+bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& frame,
+                                 Diagnostics& diag, FrameStats& stats, std::string* error) {
+  if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
+                    ShadeFormats(*frame.request, frame.aovs), true, error))
+    return false;
+  shadeTarget_.Bind();
+  for (int i = 0; i < shadeTarget_.ColorCount(); ++i) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
+  shadeTarget_.ClearDepth();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  const glm::vec3 viewForward = -glm::vec3(glm::inverse(frame.viewRotation)[2]);
+
+  int primIndex = 0;
+  for (const auto& [path, mesh] : index.meshes()) {
+    ++primIndex;
+    if (!mesh->IsValid() || !mesh->IsVisible()) continue;
+    const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh->worldTransform();
+    const MeshDrawData& draw = mesh->drawData();
+    for (int a = 0; a < int(DrawAttribute::Count); ++a)
+      if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
+    for (const MaterialRange& range : draw.ranges) {
+      const MaterialPrim& material = index.MaterialFor(range.materialPath);
+      const GpuTexture* texture =
+          frame.request->bareLambert
+              ? nullptr
+              : TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
+      std::vector<std::string> defines;
+      if (frame.aovs) defines.push_back("HDS_AOVS");
+      const GlProgram* program = nullptr;
+      if (frame.request->bareLambert) {
+        program = shaders_->Get("pass_mesh.vert.glsl", "pass_lambert.frag.glsl", {}, error);
+      } else {
+        if (texture) defines.push_back("HDS_DIFFUSE_TEXTURE");
+        const bool edge = frame.edgeField && material.usesEdgeField();
+        if (edge) defines.push_back("HDS_EDGE_FIELD");
+        program = shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
+      }
+      if (!program) return false;
+      program->Use();
+      program->SetUniform("uViewProjection", frame.viewProjection);
+      program->SetUniform("uView", frame.viewRotation);
+      program->SetUniform("uEye", glm::vec3(0.0f));
+      program->SetUniform("uViewForward", viewForward);
+      program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+      program->SetUniform("uModel", glm::mat4(model));
+      program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
+      program->SetUniform("uPrimId", float(primIndex));
+      if (frame.request->bareLambert) {
+        program->SetUniform("uLightDirection",
+                            frame.lights.empty() ? glm::vec3(0, 0, 1) : frame.lights[0].dw);
+      } else {
+        material.SetUniforms(*program, frame.lights);
+        if (texture) ImagePass::BindTexture(*program, "uDiffuseTexture", 0, texture->id());
+        if (frame.edgeField && material.usesEdgeField()) {
+          ImagePass::BindTexture(*program, "uEdgeDistance", 1, edgeField_->distance());
+          program->SetUniform("uEdgeWidthPixels",
+                              material.EdgeWidthPixels(float(frame.internalHeight)));
+        }
+      }
+      gpuMeshes_.at(path)->Draw(range.firstIndex, range.indexCount);
+    }
+  }
+  return true;
+}
+
+bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
+  if (!EnsureTarget(resolveTarget_, frame.width, frame.height,
+                    ShadeFormats(*frame.request, frame.aovs), false, error))
+    return false;
+  std::vector<std::string> defines;
+  if (frame.aovs) defines.push_back("HDS_AOVS");
+  const GlProgram* program =
+      shaders_->Get("pass_fullscreen.vert.glsl", "pass_resolve.frag.glsl", defines, error);
+  if (!program) return false;
+  ImagePass::BindTexture(*program, "uColor", 0, shadeTarget_.ColorTexture(0));
+  if (frame.aovs) {
+    ImagePass::BindTexture(*program, "uNormal", 1, shadeTarget_.ColorTexture(1));
+    ImagePass::BindTexture(*program, "uPosition", 2, shadeTarget_.ColorTexture(2));
+    ImagePass::BindTexture(*program, "uId", 3, shadeTarget_.ColorTexture(3));
+  }
+  program->SetUniform("uFactor", frame.factor);
+  image_->Run(*program, resolveTarget_);
+  return true;
+}
+
+bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error) {
+  const GlFramebuffer& source = frame.factor > 1 ? resolveTarget_ : shadeTarget_;
+  result->width = frame.width;
+  result->height = frame.height;
+  if (!source.ReadPixels(0, GL_RGBA, GL_FLOAT, &result->color, error)) return false;
+  result->normal.clear();
+  result->position.clear();
+  result->depth.clear();
+  result->id.clear();
+  if (frame.aovs) {
+    std::vector<float> normal, position, id;
+    if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &normal, error) ||
+        !source.ReadPixels(2, GL_RGBA, GL_FLOAT, &position, error) ||
+        !source.ReadPixels(3, GL_RED, GL_FLOAT, &id, error))
+      return false;
+    const size_t n = size_t(frame.width) * frame.height;
+    if (frame.request->wantNormal) {
+      result->normal.resize(3 * n);
+      for (size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) result->normal[3 * i + c] = normal[4 * i + c];
+    }
+    if (frame.request->wantDepth || frame.request->wantPosition) {
+      result->depth.resize(n);
+      if (frame.request->wantPosition) result->position.resize(3 * n);
+      for (size_t i = 0; i < n; ++i) {
+        result->depth[i] = position[4 * i + 3];
+        if (frame.request->wantPosition)
+          for (int c = 0; c < 3; ++c)  // drawn relative to the eye
+            result->position[3 * i + c] = float(double(position[4 * i + c]) + frame.eye[c]);
+      }
+    }
+    if (frame.request->wantId) result->id = std::move(id);
+  }
+  return true;
+}
+
+bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
+                            const RenderRequest& request, FrameStats& stats, RenderResult* result,
+                            Diagnostics& diag) {
+  using Clock = std::chrono::steady_clock;
+  FrameSetup frame;
+  frame.request = &request;
+  const RenderSettingsData settings = index.settings().value_or(RenderSettingsData{});
+  const glm::ivec2 resolution = request.resolution.x > 0 ? request.resolution : settings.resolution;
+  frame.width = std::max(1, resolution.x);
+  frame.height = std::max(1, resolution.y);
+  frame.factor = std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
+  frame.internalWidth = frame.width * frame.factor;
+  frame.internalHeight = frame.height * frame.factor;
+  frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
+  frame.edgeSettings = settings.edge;
+
+  auto start = Clock::now();
+  UploadMeshes(index, stats);
+  stats.AddTime("upload", FinishAndMeasure(start));
+
+  const double aspect = double(frame.width) / double(frame.height) / settings.pixelAspectRatio;
+  if (!ChooseFrameCamera(index, delegate, request.cameraPath, aspect, &frame.camera, diag))
+    return false;
+  frame.eye = glm::dvec3(glm::inverse(glm::dmat4(frame.camera.view))[3]);
+  // The view without its translation, applied to eye-relative positions.
+  frame.viewRotation = glm::mat4(glm::dmat4(frame.camera.view) *
+                                 glm::translate(glm::dmat4(1.0), frame.eye));
+  frame.viewProjection = frame.camera.projection * frame.viewRotation;
+
+  for (const auto& [path, light] : index.lights()) {
+    if (int(frame.lights.size()) == kMaxLights) {
+      diag.Warning({}, "more than " + std::to_string(kMaxLights) + " lights; '" + path +
+                           "' and later ones are ignored");
+      break;
+    }
+    sl::ShadingLight l = ToShadingLight(light);
+    l.position = glm::vec3(light.Position() - frame.eye);
+    frame.lights.push_back(l);
+  }
+
+  // Which passes this frame needs, from the materials of what is drawn.
+  float widestEdge = 0.0f;
+  float nextId = 1.0f;
+  for (const auto& [path, mesh] : index.meshes()) {
+    if (!mesh->IsValid() || !mesh->IsVisible()) continue;
+    for (const MaterialRange& range : mesh->drawData().ranges) {
+      if (!frame.materialIds.count(range.materialPath)) frame.materialIds[range.materialPath] = nextId++;
+      const MaterialPrim& material = index.MaterialFor(range.materialPath);
+      if (material.usesEdgeField())
+        widestEdge = std::max(widestEdge, material.EdgeWidthPixels(float(frame.internalHeight)));
+    }
+  }
+  frame.edgeField = widestEdge > 0.0f && !request.bareLambert;
+
+  std::string error;
+  auto fail = [&](const std::string& what) {
+    diag.Error({}, what + ": " + error);
+    return false;
+  };
+  if (frame.edgeField) {
+    start = Clock::now();
+    if (!DrawGeometryBuffer(index, frame, &error)) return fail("g-buffer pass");
+    stats.passes.push_back("gbuffer");
+    stats.AddTime("gbuffer", FinishAndMeasure(start));
+
+    start = Clock::now();
+    const int samples = request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples;
+    if (!edgeField_->Run(*shaders_, *image_, geometryBuffer_.ColorTexture(0),
+                         geometryBuffer_.ColorTexture(1), frame.internalWidth,
+                         frame.internalHeight, widestEdge, frame.edgeSettings, request.edgeMethod,
+                         std::max(1, samples), &error))
+      return fail("edge field pass");
+    stats.passes.push_back("edgeField");
+    stats.AddTime("edgeField", FinishAndMeasure(start));
+  }
+
+  start = Clock::now();
+  if (!DrawShading(index, frame, diag, stats, &error)) return fail("shading pass");
+  stats.passes.push_back(request.bareLambert ? "lambert" : "shade");
+  stats.AddTime(request.bareLambert ? "lambert" : "shade", FinishAndMeasure(start));
+
+  if (frame.factor > 1) {
+    start = Clock::now();
+    if (!Resolve(frame, &error)) return fail("resolve pass");
+    stats.passes.push_back("resolve");
+    stats.AddTime("resolve", FinishAndMeasure(start));
+  }
+
+  start = Clock::now();
+  if (!ReadBack(frame, result, &error)) return fail("read back");
+  if (frame.edgeField && frame.factor == 1) {
+    edgeField_->distanceTarget().ReadPixels(0, GL_RED, GL_FLOAT, &result->edgeDistance, &error);
+  }
+  result->primPaths.clear();
+  for (const auto& [path, mesh] : index.meshes()) result->primPaths.push_back(path);
+  stats.AddTime("readback", FinishAndMeasure(start));
+  return true;
+}
+
+}  // namespace hds

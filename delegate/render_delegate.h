@@ -1,0 +1,63 @@
+#pragma once
+// The render delegate: owns the headless GL context and every GPU resource, and renders a
+// synced render index as one frame. The pass list is built per frame from what the prims
+// need: a g-buffer and the edge field only when a drawn material uses edge enhancement, a
+// resolve only when supersampling, extra targets only for requested AOVs.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "delegate/edge_field_pass.h"
+#include "delegate/egl_context.h"
+#include "delegate/frame_camera.h"
+#include "delegate/gl_framebuffer.h"
+#include "delegate/gpu_mesh.h"
+#include "delegate/gpu_texture.h"
+#include "delegate/image_pass.h"
+#include "delegate/render_index.h"
+#include "delegate/render_request.h"
+#include "delegate/render_stats.h"
+#include "delegate/shader_cache.h"
+
+namespace hds {
+
+class RenderDelegate {
+ public:
+  // Creates the EGL context (hardware device, software device, then surfaceless). Null with
+  // `error` when no context can be made.
+  static std::unique_ptr<RenderDelegate> Create(std::string* error);
+  ~RenderDelegate();
+
+  const EglContext& context() const { return *context_; }
+
+  // Renders `index` (already synced for the frame's time) into `result`. False, with errors in
+  // `diag`, when a requested camera does not exist or a shader cannot be built.
+  bool Render(const RenderIndex& index, SceneDelegate& delegate, const RenderRequest& request,
+              FrameStats& stats, RenderResult* result, Diagnostics& diag);
+
+ private:
+  RenderDelegate() = default;
+  struct FrameSetup;
+
+  void UploadMeshes(const RenderIndex& index, FrameStats& stats);
+  const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
+                               FrameStats& stats);
+  bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, std::string* error);
+  bool DrawShading(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+                   FrameStats& stats, std::string* error);
+  bool Resolve(const FrameSetup& frame, std::string* error);
+  bool ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error);
+
+  std::unique_ptr<EglContext> context_;
+  std::unique_ptr<ShaderCache> shaders_;
+  std::unique_ptr<ImagePass> image_;
+  std::unique_ptr<EdgeFieldPass> edgeField_;
+  std::map<std::string, std::unique_ptr<GpuMesh>> gpuMeshes_;
+  std::map<std::string, std::unique_ptr<GpuTexture>> textures_;  // by role + path
+  GlFramebuffer geometryBuffer_;  // RGBA32F view normal + depth, R32F material id, depth
+  GlFramebuffer shadeTarget_;     // color (+ normal, position, id AOVs), depth
+  GlFramebuffer resolveTarget_;   // the same channels at the output resolution
+};
+
+}  // namespace hds

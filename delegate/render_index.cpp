@@ -1,0 +1,77 @@
+#include "delegate/render_index.h"
+
+#include "schemas/light.h"
+
+namespace hds {
+
+RenderIndex::RenderIndex(SceneDelegate& delegate)
+    : delegate_(delegate), fallbackMaterial_(std::make_unique<MaterialPrim>("")) {}
+
+void RenderIndex::Populate() {
+  for (const PrimEntry& entry : delegate_.Populate()) {
+    tracker_.Track(entry.path, delegate_.TimeVaryingBits(entry.path));
+    switch (entry.kind) {
+      case PrimKind::Mesh: meshes_[entry.path] = std::make_unique<MeshPrim>(entry.path); break;
+      case PrimKind::Camera: cameras_[entry.path] = CameraData{}; break;
+      case PrimKind::Light: lights_[entry.path] = LightData{}; break;
+      case PrimKind::Material:
+        materials_[entry.path] = std::make_unique<MaterialPrim>(entry.path);
+        break;
+    }
+  }
+  // Render settings vary over time only when one of their attributes is sampled.
+  if (std::optional<RenderSettingsData> s = delegate_.GetRenderSettings()) {
+    if (const Prim* p = delegate_.stage().GetPrim(s->path))
+      for (const auto& [name, attr] : p->attributes())
+        if (attr.IsTimeVarying()) settingsTimeVarying_ = true;
+  }
+}
+
+void RenderIndex::SetTime(double time) {
+  if (time == delegate_.time() && settingsSynced_) return;
+  delegate_.SetTime(time);
+  tracker_.MarkTimeVarying();
+  if (settingsTimeVarying_) settingsSynced_ = false;
+}
+
+void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
+  if (!settingsSynced_) {
+    settings_ = delegate_.GetRenderSettings();
+    settingsSynced_ = true;
+  }
+  for (auto& [path, material] : materials_) {
+    DirtyBits bits = tracker_.GetDirty(path);
+    if (bits) {
+      material->Sync(delegate_, &bits);
+      tracker_.Clean(path, Dirty::AllDirty);
+    }
+  }
+  for (auto& [path, camera] : cameras_) {
+    if (tracker_.GetDirty(path)) {
+      camera = delegate_.GetCamera(path);
+      tracker_.Clean(path, Dirty::AllDirty);
+    }
+  }
+  for (auto& [path, light] : lights_) {
+    if (tracker_.GetDirty(path)) {
+      light = delegate_.GetLight(path);
+      tracker_.Clean(path, Dirty::AllDirty);
+    }
+  }
+  const int level = levelOverride >= 0 ? levelOverride
+                    : settings_        ? settings_->subdivisionLevel
+                                       : RenderSettingsData{}.subdivisionLevel;
+  for (auto& [path, mesh] : meshes_) {
+    DirtyBits bits = tracker_.GetDirty(path);
+    // A changed level is a topology change, whatever the tracker says.
+    mesh->Sync(delegate_, level, &bits, stats);
+    tracker_.Clean(path, Dirty::AllDirty);
+  }
+}
+
+const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {
+  auto it = materials_.find(path);
+  return it == materials_.end() ? *fallbackMaterial_ : *it->second;
+}
+
+}  // namespace hds

@@ -1,0 +1,55 @@
+#pragma once
+// The render index: every prim of the scene by path, with the change tracker that says what
+// each must re-read. Sync() brings all prims up to date for the delegate's current time,
+// reading only what is dirty.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "delegate/change_tracker.h"
+#include "delegate/render_stats.h"
+#include "delegate/rprim_mesh.h"
+#include "delegate/scene_delegate.h"
+#include "delegate/sprim_material.h"
+#include "schemas/camera.h"
+#include "schemas/light.h"
+#include "schemas/render_settings.h"
+
+namespace hds {
+
+class RenderIndex {
+ public:
+  explicit RenderIndex(SceneDelegate& delegate);
+
+  // Inserts every prim the scene delegate populates and tracks its time-varying bits.
+  void Populate();
+  // Moves to `time`: marks only the time-varying bits of each prim dirty.
+  void SetTime(double time);
+  // Syncs every dirty prim; `levelOverride` >= 0 replaces the settings' subdivision level.
+  void Sync(int levelOverride, FrameStats& stats);
+
+  ChangeTracker& changeTracker() { return tracker_; }
+  const std::map<std::string, std::unique_ptr<MeshPrim>>& meshes() const { return meshes_; }
+  const std::map<std::string, CameraData>& cameras() const { return cameras_; }
+  const std::map<std::string, LightData>& lights() const { return lights_; }
+  const std::map<std::string, std::unique_ptr<MaterialPrim>>& materials() const { return materials_; }
+  const std::optional<RenderSettingsData>& settings() const { return settings_; }
+  // A material by path, or the toon fallback for "" and for unknown paths.
+  const MaterialPrim& MaterialFor(const std::string& path) const;
+
+ private:
+  SceneDelegate& delegate_;
+  ChangeTracker tracker_;
+  std::map<std::string, std::unique_ptr<MeshPrim>> meshes_;
+  std::map<std::string, CameraData> cameras_;
+  std::map<std::string, LightData> lights_;
+  std::map<std::string, std::unique_ptr<MaterialPrim>> materials_;
+  std::unique_ptr<MaterialPrim> fallbackMaterial_;
+  std::optional<RenderSettingsData> settings_;
+  bool settingsTimeVarying_ = false;
+  bool settingsSynced_ = false;
+};
+
+}  // namespace hds

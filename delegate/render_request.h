@@ -1,0 +1,39 @@
+#pragma once
+// What a frame is asked to produce, and what it produced.
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hds {
+
+enum class EdgeFieldMethod { Exact, Sparse };
+enum class ColorPrecision { Float32, Float16 };
+
+struct RenderRequest {
+  glm::ivec2 resolution = glm::ivec2(0);  // 0: the render settings' resolution
+  std::string cameraPath;                 // "": settings camera, else first camera, else framing
+  int supersample = 0;                    // 0: the render settings' value (N gives N×N)
+  bool wantDepth = false, wantNormal = false, wantId = false, wantPosition = false;
+  EdgeFieldMethod edgeMethod = EdgeFieldMethod::Exact;
+  int edgeSamples = 0;  // 0: the render settings' stylized:edge:samples (sparse method)
+  ColorPrecision precision = ColorPrecision::Float32;
+  // Replace every material with a bare Lambert shader (benchmarks: the cost of cel shading
+  // against the plainest pass over the same geometry).
+  bool bareLambert = false;
+};
+
+// AOVs of one frame, rows top-down, linear color.
+struct RenderResult {
+  int width = 0, height = 0;
+  std::vector<float> color;   // RGBA
+  std::vector<float> depth;   // camera-space distance along the view axis; 0 = background
+  std::vector<float> normal;  // world-space unit normal, 3 per pixel
+  std::vector<float> id;      // 1 + index of the drawn prim in RenderResult::primPaths; 0 = none
+  std::vector<float> position;  // world-space surface position, 3 per pixel (picking)
+  std::vector<float> edgeDistance;  // d_E in pixels, when the edge field ran without supersampling
+  std::vector<std::string> primPaths;
+};
+
+}  // namespace hds

@@ -1,0 +1,269 @@
+#include "delegate/rprim_mesh.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace hds {
+
+namespace {
+
+// The primvars a draw vertex carries, besides points and normals.
+const DrawAttribute kPrimvarAttributes[] = {DrawAttribute::St, DrawAttribute::DiffuseOffset,
+                                            DrawAttribute::SpecularOffset,
+                                            DrawAttribute::DisplayColor};
+
+bool NeedsChannel(Interpolation i) {
+  return i == Interpolation::FaceVarying || i == Interpolation::Uniform;
+}
+
+// Face-varying value index per face-vertex for a primvar refined through a channel.
+std::vector<int> ChannelIndices(const Primvar& pv, const MeshTopology& topo) {
+  std::vector<int> indices;
+  if (pv.interpolation == Interpolation::Uniform) {
+    for (size_t f = 0; f < topo.faceVertexCounts.size(); ++f)
+      indices.insert(indices.end(), topo.faceVertexCounts[f], int(f));
+  } else if (!pv.indices.empty()) {
+    indices = pv.indices;  // indexed face-varying: the channel refines the value table
+  } else {
+    indices.resize(topo.faceVertexIndices.size());
+    std::iota(indices.begin(), indices.end(), 0);
+  }
+  return indices;
+}
+
+SourceLocation PrimLocation(const std::string& path) {
+  SourceLocation where;
+  where.prim = path;
+  return where;
+}
+
+}  // namespace
+
+int MeshPrim::ChannelFor(const std::string& primvarName) const {
+  auto it = std::find(channelPrimvars_.begin(), channelPrimvars_.end(), primvarName);
+  return it == channelPrimvars_.end() ? -1 : int(it - channelPrimvars_.begin());
+}
+
+void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats) {
+  DirtyBits bits = *dirtyBits;
+  const int meshLevel = delegate.GetRefineLevel(path_);
+  if (meshLevel >= 0) level = meshLevel;
+  if (level != builtLevel_) bits |= Dirty::Topology;
+
+  if (bits & Dirty::Topology) {
+    if (!SyncTopology(delegate, level, stats)) {
+      *dirtyBits = Dirty::Clean;
+      return;
+    }
+    bits |= Dirty::Points | Dirty::Primvar | Dirty::MaterialId;
+  }
+  if (!valid_) {
+    *dirtyBits = Dirty::Clean;
+    return;
+  }
+  if (bits & (Dirty::Points | Dirty::Primvar)) {
+    if (bits & Dirty::Points) SyncPoints(delegate);
+    SyncPrimvars(delegate);
+    stats.evaluatedMeshes.push_back(path_);
+  }
+  if (bits & Dirty::MaterialId) SyncMaterials(delegate);
+  if (bits & Dirty::Transform) world_ = delegate.GetTransform(path_);
+  if (bits & Dirty::Visibility) visible_ = delegate.GetVisible(path_);
+  *dirtyBits = Dirty::Clean;
+}
+
+bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, FrameStats& stats) {
+  MeshTopology topology;
+  if (!delegate.GetMeshTopology(path_, &topology)) {
+    valid_ = false;
+    return false;
+  }
+  doubleSided_ = delegate.GetDoubleSided(path_);
+
+  // Which primvars need a face-varying channel is part of the topology build.
+  std::vector<std::string> channels;
+  std::vector<std::vector<int>> channelIndices;
+  std::optional<Primvar> normals = delegate.GetNormals(path_);
+  authoredNormals_ = topology.scheme == SubdivisionScheme::None && normals.has_value();
+  for (DrawAttribute a : kPrimvarAttributes) {
+    std::optional<Primvar> pv = delegate.GetPrimvar(path_, AttributeName(a));
+    if (pv && NeedsChannel(pv->interpolation)) {
+      channels.push_back(pv->name);
+      channelIndices.push_back(ChannelIndices(*pv, topology));
+    }
+  }
+  if (authoredNormals_ && NeedsChannel(normals->interpolation)) {
+    channels.push_back("normals");
+    channelIndices.push_back(ChannelIndices(*normals, topology));
+  }
+
+  const int effectiveLevel = topology.scheme == SubdivisionScheme::None ? 0 : level;
+  if (refiner_.IsBuilt() && topology == topology_ && effectiveLevel == refiner_.Level() &&
+      channels == channelPrimvars_) {
+    builtLevel_ = level;
+    return true;  // time-varying topology that did not actually change: keep the refiner
+  }
+
+  RefinerInput input;
+  input.topology = topology;
+  input.level = effectiveLevel;
+  input.faceVaryingIndices = std::move(channelIndices);
+  std::string error;
+  MeshRefiner refiner;
+  if (!refiner.Build(input, &error)) {
+    delegate.diagnostics().Error(PrimLocation(path_), "mesh skipped: " + error);
+    valid_ = false;
+    return false;
+  }
+  refiner_ = std::move(refiner);
+  topology_ = std::move(topology);
+  channelPrimvars_ = std::move(channels);
+  builtLevel_ = level;
+  valid_ = true;
+  draw_.indices = refiner_.Triangles();
+  draw_.drawVertexCount = refiner_.DrawVertexCount();
+  changed_ |= 1u << 31;
+  stats.refinedMeshes.push_back(path_);
+  return true;
+}
+
+void MeshPrim::SyncPoints(SceneDelegate& delegate) {
+  std::vector<glm::vec3> points = delegate.GetPoints(path_);
+  if (int(points.size()) < refiner_.CoarseVertexCount()) {
+    delegate.diagnostics().Error(PrimLocation(path_),
+                                 "points has " + std::to_string(points.size()) +
+                                     " elements, the topology needs " +
+                                     std::to_string(refiner_.CoarseVertexCount()) + "; skipped");
+    valid_ = false;
+    return;
+  }
+  std::vector<float> refined;
+  refiner_.RefineVertex(&points[0].x, 3, &refined);
+  refiner_.GatherVertexToDraw(refined, 3, &draw_.attributes[int(DrawAttribute::Position)]);
+  changed_ |= 1u << int(DrawAttribute::Position);
+
+  boundsMin_ = glm::vec3(1e30f);
+  boundsMax_ = glm::vec3(-1e30f);
+  for (size_t i = 0; i + 2 < refined.size(); i += 3) {
+    const glm::vec3 p(refined[i], refined[i + 1], refined[i + 2]);
+    boundsMin_ = glm::min(boundsMin_, p);
+    boundsMax_ = glm::max(boundsMax_, p);
+  }
+  if (!authoredNormals_) {
+    std::vector<float> normals;
+    refiner_.ComputeNormals(refined, &normals);
+    refiner_.GatherVertexToDraw(normals, 3, &draw_.attributes[int(DrawAttribute::Normal)]);
+    changed_ |= 1u << int(DrawAttribute::Normal);
+  }
+}
+
+void MeshPrim::RefinePrimvarInto(const Primvar& pv, DrawAttribute a) {
+  const int width = AttributeWidth(a);
+  std::vector<float>& out = draw_.attributes[int(a)];
+  changed_ |= 1u << int(a);
+  if (pv.TupleSize() * pv.elementSize < width || pv.value.Count() == 0) {
+    out.clear();
+    return;
+  }
+  // Values as `width` floats per element (a wider type keeps its first components).
+  const std::vector<float> flat = pv.FlattenedFloats();
+  const int stride = pv.TupleSize() * pv.elementSize;
+  std::vector<float> values;
+  if (pv.interpolation == Interpolation::FaceVarying || pv.interpolation == Interpolation::Uniform) {
+    // Indexed face-varying data is refined as its value table (the indices went to the
+    // refiner); everything else as flattened values.
+    const bool valueTable = pv.interpolation == Interpolation::FaceVarying && !pv.indices.empty();
+    const std::vector<float> table = valueTable ? pv.value.AsFloatArray() : flat;
+    const int tableStride = valueTable ? pv.TupleSize() : stride;
+    const size_t n = table.size() / std::max(1, tableStride);
+    values.resize(n * width);
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < width; ++c) values[i * width + c] = table[i * tableStride + c];
+    const int channel = ChannelFor(pv.name);
+    if (channel < 0) {
+      out.clear();
+      return;
+    }
+    std::vector<float> refined;
+    refiner_.RefineFaceVarying(channel, values.data(), width, &refined);
+    refiner_.GatherFaceVaryingToDraw(channel, refined, width, &out);
+    return;
+  }
+  const size_t n = flat.size() / std::max(1, stride);
+  values.resize(n * width);
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < width; ++c) values[i * width + c] = flat[i * stride + c];
+  if (pv.interpolation == Interpolation::Constant) {
+    out.clear();
+    for (int c = 0; c < width; ++c) draw_.constant[int(a)][c] = values.empty() ? 0.0f : values[c];
+    return;
+  }
+  if (int(n) < refiner_.CoarseVertexCount()) {
+    out.clear();  // too few values for a per-vertex primvar: reported by ReadPrimvar's checks
+    return;
+  }
+  std::vector<float> refined;
+  if (pv.interpolation == Interpolation::Varying)
+    refiner_.RefineVarying(values.data(), width, &refined);
+  else
+    refiner_.RefineVertex(values.data(), width, &refined);
+  refiner_.GatherVertexToDraw(refined, width, &out);
+}
+
+void MeshPrim::SyncPrimvars(SceneDelegate& delegate) {
+  for (DrawAttribute a : kPrimvarAttributes) {
+    std::optional<Primvar> pv = delegate.GetPrimvar(path_, AttributeName(a));
+    if (pv) {
+      RefinePrimvarInto(*pv, a);
+    } else if (!draw_.attributes[int(a)].empty()) {
+      draw_.attributes[int(a)].clear();
+      changed_ |= 1u << int(a);
+    }
+  }
+  if (authoredNormals_) {
+    std::optional<Primvar> normals = delegate.GetNormals(path_);
+    if (normals) {
+      Primvar n = *normals;
+      n.name = "normals";
+      RefinePrimvarInto(n, DrawAttribute::Normal);
+    }
+  }
+}
+
+void MeshPrim::SyncMaterials(SceneDelegate& delegate) {
+  const std::vector<int>& triFace = refiner_.TriangleCoarseFace();
+  std::vector<int> faceMaterial(topology_.faceVertexCounts.size(), 0);
+  materialPaths_ = {delegate.GetMaterialId(path_)};
+  for (const GeomSubset& subset : delegate.GetGeomSubsets(path_)) {
+    if (subset.elementType != "face") continue;
+    if (!subset.familyName.empty() && subset.familyName != "materialBind") continue;
+    const std::string material = delegate.GetSubsetMaterialId(subset.path);
+    if (material.empty()) continue;
+    int slot = int(std::find(materialPaths_.begin(), materialPaths_.end(), material) -
+                   materialPaths_.begin());
+    if (slot == int(materialPaths_.size())) materialPaths_.push_back(material);
+    for (int f : subset.indices)
+      if (f >= 0 && f < int(faceMaterial.size())) faceMaterial[f] = slot;
+  }
+  // Triangles sorted by material: one draw range each.
+  const std::vector<uint32_t>& tris = refiner_.Triangles();
+  const size_t triCount = tris.size() / 3;
+  std::vector<uint32_t> order(triCount);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return faceMaterial[triFace[a]] < faceMaterial[triFace[b]];
+  });
+  draw_.indices.resize(tris.size());
+  draw_.ranges.clear();
+  for (size_t i = 0; i < triCount; ++i) {
+    const uint32_t t = order[i];
+    for (int k = 0; k < 3; ++k) draw_.indices[3 * i + k] = tris[3 * t + k];
+    const int slot = faceMaterial[triFace[t]];
+    if (draw_.ranges.empty() || draw_.ranges.back().materialPath != materialPaths_[slot])
+      draw_.ranges.push_back({materialPaths_[slot], uint32_t(3 * i), 0});
+    draw_.ranges.back().indexCount += 3;
+  }
+  changed_ |= 1u << 31;
+}
+
+}  // namespace hds

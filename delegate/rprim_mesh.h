@@ -1,0 +1,70 @@
+#pragma once
+// The mesh rprim: refines its topology with OpenSubdiv once, re-evaluates points and primvars
+// through the same stencils only when they are dirty, and keeps the draw data the GPU side
+// uploads. Implicit shapes arrive here as meshes too.
+
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "delegate/dirty_bits.h"
+#include "delegate/mesh_draw_data.h"
+#include "delegate/mesh_refiner.h"
+#include "delegate/render_stats.h"
+#include "delegate/scene_delegate.h"
+
+namespace hds {
+
+class MeshPrim {
+ public:
+  explicit MeshPrim(std::string path) : path_(std::move(path)) {}
+
+  // Reads what `*dirtyBits` says from the delegate, updates the draw data and clears the
+  // bits. `level` is the subdivision level this frame asks for (settings/--subdiv; the
+  // mesh's stylized:refineLevel wins). `neededPrimvars` holds what the bound materials read
+  // (e.g. "st"); offsets, normals and displayColor are always read.
+  void Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats);
+
+  const std::string& path() const { return path_; }
+  bool IsValid() const { return valid_; }
+  bool IsVisible() const { return visible_; }
+  bool IsDoubleSided() const { return doubleSided_; }
+  const glm::dmat4& worldTransform() const { return world_; }
+  const MeshDrawData& drawData() const { return draw_; }
+  const MeshRefiner& refiner() const { return refiner_; }
+  // Attributes changed by the last Sync (bit i = DrawAttribute i; bit 31 = indices).
+  uint32_t changedAttributes() const { return changed_; }
+  void ClearChanged() { changed_ = 0; }
+  // Object-space bounds of the refined points.
+  glm::vec3 boundsMin() const { return boundsMin_; }
+  glm::vec3 boundsMax() const { return boundsMax_; }
+
+ private:
+  bool SyncTopology(SceneDelegate& delegate, int level, FrameStats& stats);
+  void SyncPoints(SceneDelegate& delegate);
+  void SyncPrimvars(SceneDelegate& delegate);
+  void SyncMaterials(SceneDelegate& delegate);
+  // One primvar into draw attribute `a`, through the refiner path its interpolation needs.
+  void RefinePrimvarInto(const Primvar& pv, DrawAttribute a);
+  int ChannelFor(const std::string& primvarName) const;
+
+  std::string path_;
+  bool valid_ = false;
+  bool visible_ = true;
+  bool doubleSided_ = false;
+  glm::dmat4 world_ = glm::dmat4(1.0);
+  MeshTopology topology_;
+  int builtLevel_ = -1;
+  MeshRefiner refiner_;
+  // Primvars refined through face-varying channels (faceVarying and uniform ones), in
+  // channel order; fixed when the topology is built.
+  std::vector<std::string> channelPrimvars_;
+  bool authoredNormals_ = false;  // scheme none with normals: drawn as authored
+  MeshDrawData draw_;
+  std::vector<int> triangleMaterial_;  // per refiner triangle: index into materialPaths_
+  std::vector<std::string> materialPaths_;
+  uint32_t changed_ = 0;
+  glm::vec3 boundsMin_ = glm::vec3(0), boundsMax_ = glm::vec3(0);
+};
+
+}  // namespace hds

@@ -1,0 +1,218 @@
+#include "delegate/scene_delegate.h"
+
+#include <algorithm>
+#include <set>
+
+#include "schemas/xformable.h"
+
+namespace hds {
+
+namespace {
+
+bool IsDrawnGprim(const Prim& prim) {
+  return prim.IsA("Mesh") || IsImplicitShape(prim);
+}
+
+// Prim types a renderer meets in real files that this one does not draw.
+bool IsUndrawnGeometry(const Prim& prim) {
+  static const char* kTypes[] = {"Points", "BasisCurves", "NurbsCurves", "NurbsPatch",
+                                 "Volume", "HermiteCurves", "TetMesh", "PointInstancer"};
+  for (const char* t : kTypes)
+    if (prim.typeName() == t) return true;
+  return false;
+}
+
+bool AnyAttributeVaries(const Prim& prim, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    const Attribute* a = prim.GetAttribute(name);
+    if (a && !a->isFallback && a->IsTimeVarying()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+SceneDelegate::SceneDelegate(const Stage& stage, Diagnostics& diag) : stage_(stage), diag_(diag) {}
+
+const Prim* SceneDelegate::Find(const std::string& path) const { return stage_.GetPrim(path); }
+
+std::vector<PrimEntry> SceneDelegate::Populate() {
+  std::vector<PrimEntry> entries;
+  std::set<std::string> materials;
+  std::set<std::string> skippedTypes;
+  for (const Prim* prim : stage_.Traverse()) {
+    const std::string purpose = ComputePurpose(*prim);
+    if (purpose == "guide" || purpose == "proxy") continue;
+    if (IsDrawnGprim(*prim)) {
+      entries.push_back({prim->path(), PrimKind::Mesh});
+      std::string bound = ComputeBoundMaterial(stage_, *prim, &diag_);
+      if (!bound.empty()) materials.insert(bound);
+      if (prim->IsA("Mesh")) {
+        for (const GeomSubset& subset : ReadGeomSubsets(*prim, time_)) {
+          if (const Prim* sp = Find(subset.path)) {
+            std::string sb = ComputeBoundMaterial(stage_, *sp, &diag_);
+            if (!sb.empty()) materials.insert(sb);
+          }
+        }
+      }
+    } else if (prim->IsA("Camera")) {
+      entries.push_back({prim->path(), PrimKind::Camera});
+    } else if (IsLight(*prim)) {
+      if (ReadLight(*prim, time_).type == LightType::Unsupported) {
+        diag_.Warning(prim->where(), "light type '" + prim->typeName() +
+                                         "' is not supported (DistantLight, SphereLight are); skipped");
+        continue;
+      }
+      entries.push_back({prim->path(), PrimKind::Light});
+    } else if (IsUndrawnGeometry(*prim) && skippedTypes.insert(prim->typeName()).second) {
+      diag_.Warning(prim->where(), "prim type '" + prim->typeName() + "' is not drawn; skipped");
+    }
+  }
+  for (const std::string& m : materials) {
+    if (const Prim* mp = Find(m); mp && mp->IsA("Material")) {
+      entries.push_back({m, PrimKind::Material});
+    } else {
+      diag_.Warning({}, "bound material '" + m + "' does not exist; the toon fallback is used");
+    }
+  }
+  return entries;
+}
+
+DirtyBits SceneDelegate::TimeVaryingBits(const std::string& path) const {
+  const Prim* prim = Find(path);
+  if (!prim) return Dirty::Clean;
+  DirtyBits bits = Dirty::Clean;
+  if (IsDrawnGprim(*prim)) {
+    if (IsTransformTimeVarying(*prim)) bits |= Dirty::Transform;
+    if (AnyAttributeVaries(*prim, {"visibility"})) bits |= Dirty::Visibility;
+    if (prim->IsA("Mesh")) {
+      if (IsTopologyTimeVarying(*prim)) bits |= Dirty::Topology | Dirty::Points | Dirty::Primvar;
+      if (ArePointsTimeVarying(*prim)) bits |= Dirty::Points;
+      if (AnyAttributeVaries(*prim, {"normals"})) bits |= Dirty::Primvar;
+      for (const std::string& name : PrimvarNames(*prim)) {
+        std::optional<Primvar> pv = ReadPrimvar(*prim, name, 0.0);
+        if (pv && pv->timeVarying) bits |= Dirty::Primvar;
+      }
+    } else if (AnyAttributeVaries(*prim, {"radius", "size", "height", "axis"})) {
+      bits |= Dirty::Points;
+    }
+  } else if (prim->IsA("Camera")) {
+    if (IsCameraTimeVarying(*prim)) bits |= Dirty::Params;
+  } else if (IsLight(*prim)) {
+    if (IsLightTimeVarying(*prim)) bits |= Dirty::Params;
+  } else if (prim->IsA("Material")) {
+    Diagnostics quiet;
+    std::optional<MaterialNetwork> net = ReadMaterial(stage_, path, 0.0, quiet);
+    if (net && net->timeVarying) bits |= Dirty::Params;
+  }
+  return bits;
+}
+
+bool SceneDelegate::GetMeshTopology(const std::string& path, MeshTopology* topology) {
+  const Prim* prim = Find(path);
+  if (!prim) return false;
+  if (IsImplicitShape(*prim)) {
+    std::vector<glm::vec3> points;
+    return TessellateImplicitShape(*prim, time_, topology, &points);
+  }
+  return ReadMeshTopology(*prim, time_, topology, diag_);
+}
+
+std::vector<glm::vec3> SceneDelegate::GetPoints(const std::string& path) {
+  const Prim* prim = Find(path);
+  if (!prim) return {};
+  if (IsImplicitShape(*prim)) {
+    MeshTopology topology;
+    std::vector<glm::vec3> points;
+    TessellateImplicitShape(*prim, time_, &topology, &points);
+    return points;
+  }
+  return ReadPoints(*prim, time_);
+}
+
+std::optional<Primvar> SceneDelegate::GetPrimvar(const std::string& path, const std::string& name) {
+  const Prim* prim = Find(path);
+  if (!prim) return std::nullopt;
+  return ReadPrimvar(*prim, name, time_, &diag_);
+}
+
+std::optional<Primvar> SceneDelegate::GetNormals(const std::string& path) {
+  const Prim* prim = Find(path);
+  if (!prim || !prim->IsA("Mesh")) return std::nullopt;
+  return ReadNormals(*prim, time_, &diag_);
+}
+
+std::vector<GeomSubset> SceneDelegate::GetGeomSubsets(const std::string& path) {
+  const Prim* prim = Find(path);
+  if (!prim || !prim->IsA("Mesh")) return {};
+  return ReadGeomSubsets(*prim, time_);
+}
+
+std::string SceneDelegate::GetMaterialId(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim ? ComputeBoundMaterial(stage_, *prim, &diag_) : std::string();
+}
+
+std::string SceneDelegate::GetSubsetMaterialId(const std::string& subsetPath) {
+  return GetMaterialId(subsetPath);
+}
+
+glm::dmat4 SceneDelegate::GetTransform(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim ? ComputeWorldTransform(*prim, time_) : glm::dmat4(1.0);
+}
+
+bool SceneDelegate::GetVisible(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim && IsVisible(*prim, time_);
+}
+
+bool SceneDelegate::GetDoubleSided(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim && prim->Get("doubleSided", time_).AsBool(false);
+}
+
+int SceneDelegate::GetRefineLevel(const std::string& path) {
+  const Prim* prim = Find(path);
+  if (!prim) return -1;
+  const Attribute* a = prim->GetAttribute("stylized:refineLevel");
+  if (!a || a->isFallback) return -1;
+  return a->Get(time_).AsInt(-1);
+}
+
+CameraData SceneDelegate::GetCamera(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim ? ReadCamera(*prim, time_) : CameraData{};
+}
+
+LightData SceneDelegate::GetLight(const std::string& path) {
+  const Prim* prim = Find(path);
+  return prim ? ReadLight(*prim, time_) : LightData{};
+}
+
+std::optional<MaterialNetwork> SceneDelegate::GetMaterialResource(const std::string& path) {
+  return ReadMaterial(stage_, path, time_, diag_);
+}
+
+std::optional<RenderSettingsData> SceneDelegate::GetRenderSettings() {
+  return ReadRenderSettings(stage_, time_);
+}
+
+bool SceneDelegate::ComputeStageBounds(glm::dvec3* lo, glm::dvec3* hi) {
+  bool any = false;
+  *lo = glm::dvec3(1e300);
+  *hi = glm::dvec3(-1e300);
+  for (const Prim* prim : stage_.Traverse()) {
+    if (!IsDrawnGprim(*prim) || !IsVisible(*prim, time_)) continue;
+    const glm::dmat4 world = ComputeWorldTransform(*prim, time_);
+    for (const glm::vec3& p : GetPoints(prim->path())) {
+      const glm::dvec3 w = glm::dvec3(world * glm::dvec4(glm::dvec3(p), 1.0));
+      *lo = glm::min(*lo, w);
+      *hi = glm::max(*hi, w);
+      any = true;
+    }
+  }
+  return any;
+}
+
+}  // namespace hds

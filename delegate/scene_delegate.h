@@ -1,0 +1,76 @@
+#pragma once
+// The scene delegate: the only way stage data reaches the render delegate (Hydra's
+// UsdImagingDelegate). It answers queries for a prim path at the current time and knows,
+// per prim, which dirty bits vary over time.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "delegate/dirty_bits.h"
+#include "schemas/camera.h"
+#include "schemas/diagnostics.h"
+#include "schemas/light.h"
+#include "schemas/material.h"
+#include "schemas/mesh.h"
+#include "schemas/render_settings.h"
+#include "schemas/stage.h"
+
+namespace hds {
+
+enum class PrimKind { Mesh, Camera, Light, Material };
+
+struct PrimEntry {
+  std::string path;
+  PrimKind kind;
+};
+
+class SceneDelegate {
+ public:
+  SceneDelegate(const Stage& stage, Diagnostics& diag);
+
+  // Every prim the render index should hold: gprims (meshes and implicit shapes), cameras,
+  // supported lights, and the materials bound to gprims. Prim types that are not drawn are
+  // reported once each as a warning.
+  std::vector<PrimEntry> Populate();
+
+  void SetTime(double time) { time_ = time; }
+  double time() const { return time_; }
+  const Stage& stage() const { return stage_; }
+  Diagnostics& diagnostics() { return diag_; }
+
+  // The bits of `path` whose data varies over the stage's time range.
+  DirtyBits TimeVaryingBits(const std::string& path) const;
+
+  // Mesh queries (implicit shapes answer with their tessellation).
+  bool GetMeshTopology(const std::string& path, MeshTopology* topology);
+  std::vector<glm::vec3> GetPoints(const std::string& path);
+  std::optional<Primvar> GetPrimvar(const std::string& path, const std::string& name);
+  std::optional<Primvar> GetNormals(const std::string& path);
+  std::vector<GeomSubset> GetGeomSubsets(const std::string& path);
+  std::string GetMaterialId(const std::string& path);  // bound material path or ""
+  std::string GetSubsetMaterialId(const std::string& subsetPath);
+  glm::dmat4 GetTransform(const std::string& path);
+  bool GetVisible(const std::string& path);
+  bool GetDoubleSided(const std::string& path);
+  // stylized:refineLevel on the mesh, else -1 (use the render settings' level).
+  int GetRefineLevel(const std::string& path);
+
+  CameraData GetCamera(const std::string& path);
+  LightData GetLight(const std::string& path);
+  std::optional<MaterialNetwork> GetMaterialResource(const std::string& path);
+  std::optional<RenderSettingsData> GetRenderSettings();
+
+  // World-space bounds of every drawn gprim at the current time (for framing without a camera).
+  bool ComputeStageBounds(glm::dvec3* lo, glm::dvec3* hi);
+
+ private:
+  const Prim* Find(const std::string& path) const;
+  const Stage& stage_;
+  Diagnostics& diag_;
+  double time_ = 0.0;
+};
+
+}  // namespace hds

@@ -1,0 +1,74 @@
+#include "delegate/shading_uniforms.h"
+
+#include <glm/gtc/constants.hpp>
+
+namespace hds {
+
+void SetRampUniforms(const GlProgram& p, const std::string& name, const sl::Ramp& ramp) {
+  p.SetUniform(name + ".positions", std::vector<float>(ramp.positions, ramp.positions + HDS_MAX_TONES));
+  p.SetUniform(name + ".colors", std::vector<glm::vec3>(ramp.colors, ramp.colors + HDS_MAX_TONES));
+  p.SetUniform(name + ".count", ramp.count);
+  p.SetUniform(name + ".interpolation", ramp.interpolation);
+}
+
+void SetToneEffectsUniforms(const GlProgram& p, const std::string& name, const sl::ToneEffects& e) {
+  auto array = [](const float* v) { return std::vector<float>(v, v + HDS_MAX_TONES); };
+  p.SetUniform(name + ".edgeWidth", array(e.edgeWidth));
+  p.SetUniform(name + ".edgeHeight", array(e.edgeHeight));
+  p.SetUniform(name + ".detailStrength", array(e.detailStrength));
+  p.SetUniform(name + ".detailFrequency", array(e.detailFrequency));
+}
+
+void SetToonUniforms(const GlProgram& p, const std::string& name, const sl::ToonParams& toon) {
+  SetRampUniforms(p, name + ".diffuseRamp", toon.diffuseRamp);
+  SetRampUniforms(p, name + ".specularRamp", toon.specularRamp);
+  p.SetUniform(name + ".specularModel", toon.specularModel);
+  p.SetUniform(name + ".lightCombine", toon.lightCombine);
+  p.SetUniform(name + ".diffuseColor", toon.diffuseColor);
+  SetToneEffectsUniforms(p, name + ".diffuseEffects", toon.diffuseEffects);
+  SetToneEffectsUniforms(p, name + ".specularEffects", toon.specularEffects);
+}
+
+void SetLightUniforms(const GlProgram& p, const std::string& arrayName,
+                      const std::vector<sl::ShadingLight>& lights) {
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const sl::ShadingLight& l = lights[i];
+    const std::string n = arrayName + "[" + std::to_string(i) + "]";
+    p.SetUniform(n + ".type", l.type);
+    p.SetUniform(n + ".position", l.position);
+    p.SetUniform(n + ".du", l.du);
+    p.SetUniform(n + ".dv", l.dv);
+    p.SetUniform(n + ".dw", l.dw);
+    p.SetUniform(n + ".radiance", l.radiance);
+    p.SetUniform(n + ".hasCone", l.hasCone);
+    p.SetUniform(n + ".coneAngle", l.coneAngle);
+    p.SetUniform(n + ".coneSoftness", l.coneSoftness);
+    p.SetUniform(n + ".straightAmount", l.straightAmount);
+    p.SetUniform(n + ".straightR1", l.straightR1);
+    p.SetUniform(n + ".straightR2", l.straightR2);
+    p.SetUniform(n + ".straightAutoOrient", l.straightAutoOrient);
+  }
+}
+
+sl::ShadingLight ToShadingLight(const LightData& light) {
+  sl::ShadingLight s{};
+  s.type = light.type == LightType::Distant ? sl::HDS_LIGHT_DISTANT : sl::HDS_LIGHT_SPHERE;
+  const glm::dmat3 axes(light.worldTransform);
+  s.du = glm::vec3(sl::safeNormalize(glm::vec3(axes[0]), glm::vec3(1, 0, 0)));
+  s.dv = glm::vec3(sl::safeNormalize(glm::vec3(axes[1]), glm::vec3(0, 1, 0)));
+  s.dw = glm::vec3(sl::safeNormalize(glm::vec3(axes[2]), glm::vec3(0, 0, 1)));
+  s.position = glm::vec3(light.Position());
+  s.radiance = light.Radiance();
+  s.hasCone = light.hasCone && light.coneAngle < 90.0f;
+  s.coneAngle = glm::radians(light.coneAngle);
+  s.coneSoftness = light.coneSoftness;
+  if (light.straight) {
+    s.straightAmount = light.straight->amount;
+    s.straightR1 = light.straight->r1;
+    s.straightR2 = light.straight->r2;
+    s.straightAutoOrient = light.straight->autoOrient;
+  }
+  return s;
+}
+
+}  // namespace hds

@@ -1,0 +1,68 @@
+#include "delegate/sprim_material.h"
+
+#include "delegate/shading_uniforms.h"
+
+namespace hds {
+
+MaterialPrim::MaterialPrim(std::string path) : path_(std::move(path)) {
+  material_.kind = StylizedMaterialKind::Toon;  // the fallback until synced
+  toonParams_ = ToShaderParams(material_.toon);
+}
+
+void MaterialPrim::Sync(SceneDelegate& delegate, DirtyBits* dirtyBits) {
+  *dirtyBits = Dirty::Clean;
+  if (path_.empty()) return;
+  std::optional<MaterialNetwork> network = delegate.GetMaterialResource(path_);
+  if (!network) return;
+  material_ = ReadStylizedMaterial(*network, delegate.diagnostics());
+  if (material_.kind == StylizedMaterialKind::None) {
+    SourceLocation where;
+    where.prim = path_;
+    delegate.diagnostics().Warning(where, "material has no surface shader; the toon fallback is used");
+    material_.kind = StylizedMaterialKind::Toon;
+  }
+  useDisplayColor_ = false;
+  if (material_.kind == StylizedMaterialKind::Toon) {
+    toonParams_ = ToShaderParams(material_.toon);
+    // A preview surface with nothing authored for its color shows the prim's displayColor,
+    // as Hydra's fallback does.
+    if (material_.toon.fromPreviewSurface) {
+      const ShaderNode* surface = network->Surface();
+      const bool authoredColor =
+          surface && (surface->connections.count("diffuseColor") ||
+                      !material_.toon.diffuseTexture.empty());
+      useDisplayColor_ = !authoredColor && material_.toon.diffuseColor == glm::vec3(1.0f);
+    }
+  } else {
+    litSphereParams_ = ToShaderParams(material_.litSphere);
+  }
+}
+
+const char* MaterialPrim::fragmentShader() const {
+  return IsLitSphere() ? "pass_litsphere.frag.glsl" : "pass_toon.frag.glsl";
+}
+
+const std::string& MaterialPrim::diffuseTexture() const {
+  static const std::string none;
+  return IsLitSphere() ? none : material_.toon.diffuseTexture;
+}
+
+bool MaterialPrim::usesEdgeField() const {
+  return IsLitSphere() ? material_.litSphere.UsesEdgeField() : material_.toon.UsesEdgeField();
+}
+
+float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
+  const float thickness =
+      IsLitSphere() ? material_.litSphere.edgeThickness : material_.toon.edgeThickness;
+  return sl::hdsEdgeWidthPixels(thickness, imageHeight);
+}
+
+void MaterialPrim::SetUniforms(const GlProgram& program,
+                               const std::vector<sl::ShadingLight>& lights) const {
+  SetLightUniforms(program, "uLights", lights);
+  program.SetUniform("uLightCount", int(lights.size()));
+  program.SetUniform("uUseDisplayColor", useDisplayColor_ ? 1 : 0);
+  if (!IsLitSphere()) SetToonUniforms(program, "uToon", toonParams_);
+}
+
+}  // namespace hds

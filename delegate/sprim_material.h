@@ -1,0 +1,45 @@
+#pragma once
+// The material sprim: the bound UsdShade network read as a stylized material (StylizedToon,
+// StylizedLitSphere, or UsdPreviewSurface rendered as toon), holding what the shaders need.
+// The path "" is the fallback for unbound prims and unknown materials.
+
+#include <string>
+#include <vector>
+
+#include "delegate/dirty_bits.h"
+#include "delegate/gl_program.h"
+#include "delegate/scene_delegate.h"
+#include "shading/toon_material.h"
+
+namespace hds {
+
+class MaterialPrim {
+ public:
+  explicit MaterialPrim(std::string path);
+
+  void Sync(SceneDelegate& delegate, DirtyBits* dirtyBits);
+
+  const std::string& path() const { return path_; }
+  const StylizedMaterial& material() const { return material_; }
+  bool IsLitSphere() const { return material_.kind == StylizedMaterialKind::LitSphere; }
+  // The fragment program of the shading pass (a file of the GLSL library).
+  const char* fragmentShader() const;
+  // Unbound prims and preview surfaces without a diffuse color show their displayColor.
+  bool useDisplayColor() const { return useDisplayColor_; }
+  const std::string& diffuseTexture() const;
+  bool usesEdgeField() const;
+  // The edge field width in pixels for an image `imageHeight` lines high.
+  float EdgeWidthPixels(float imageHeight) const;
+
+  // Material and light uniforms of the shading program.
+  void SetUniforms(const GlProgram& program, const std::vector<sl::ShadingLight>& lights) const;
+
+ private:
+  std::string path_;
+  StylizedMaterial material_;
+  sl::ToonParams toonParams_{};
+  sl::LitSphereParams litSphereParams_{};
+  bool useDisplayColor_ = true;
+};
+
+}  // namespace hds

@@ -1,0 +1,14 @@
+// The g-buffer for the edge field: view-space normal and depth, material id.
+#include "pass_surface_common.glsl"
+
+uniform float uMaterialId;
+
+layout(location = 0) out vec4 oGeometry;  // xyz: view-space normal, w: view depth (> 0)
+layout(location = 1) out float oMaterial;
+
+void main() {
+  vec3 viewNormal = normalize(mat3(uView) * surfaceNormal());
+  float viewDepth = -(uView * vec4(vPosition, 1.0f)).z;
+  oGeometry = vec4(viewNormal, max(viewDepth, 1.0e-30f));
+  oMaterial = uMaterialId;
+}

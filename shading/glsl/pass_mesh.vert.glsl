@@ -1,0 +1,30 @@
+// Mesh vertices to world space for the shading and g-buffer passes. Attribute locations follow
+// delegate/mesh_draw_data.h (DrawAttribute); attributes a mesh lacks read their constant value.
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aSt;
+layout(location = 3) in float aDiffuseOffset;
+layout(location = 4) in float aSpecularOffset;
+layout(location = 5) in vec3 aDisplayColor;
+
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix;  // inverse transpose of uModel's upper 3×3
+uniform mat4 uViewProjection;
+
+out vec3 vPosition;  // world space
+out vec3 vNormal;    // world space, not normalized
+out vec2 vSt;
+out float vDiffuseOffset;
+out float vSpecularOffset;
+out vec3 vDisplayColor;
+
+void main() {
+  vec4 world = uModel * vec4(aPosition, 1.0f);
+  vPosition = world.xyz;
+  vNormal = uNormalMatrix * aNormal;
+  vSt = aSt;
+  vDiffuseOffset = aDiffuseOffset;
+  vSpecularOffset = aSpecularOffset;
+  vDisplayColor = aDisplayColor;
+  gl_Position = uViewProjection * world;
+}

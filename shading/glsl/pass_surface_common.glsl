@@ -1,0 +1,29 @@
+// What the shading and g-buffer fragment programs share: inputs from pass_mesh.vert.glsl, the
+// view, and the shading normal (flipped toward the viewer on back faces of double-sided prims).
+#ifndef HDS_PASS_SURFACE_COMMON_GLSL
+#define HDS_PASS_SURFACE_COMMON_GLSL
+
+#include "hds_math.glsl"
+
+in vec3 vPosition;
+in vec3 vNormal;
+in vec2 vSt;
+in float vDiffuseOffset;
+in float vSpecularOffset;
+in vec3 vDisplayColor;
+
+uniform vec3 uEye;           // camera position, world space
+uniform vec3 uViewForward;   // camera -Z axis, world space
+uniform int uOrthographic;
+uniform mat4 uView;
+
+vec3 surfaceViewVector() {
+  return uOrthographic != 0 ? -uViewForward : safeNormalize(uEye - vPosition, -uViewForward);
+}
+
+vec3 surfaceNormal() {
+  vec3 N = safeNormalize(vNormal, -uViewForward);
+  return gl_FrontFacing ? N : -N;
+}
+
+#endif

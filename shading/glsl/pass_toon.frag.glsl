@@ -1,0 +1,59 @@
+// The StylizedToon shading pass (Eq. 3.3 / 3.4 / 5.8): every light's brightness terms with the
+// mesh's offsets and the per-tone edge / detail threshold offsets, through the ramps, combined.
+// Variant defines: HDS_EDGE_FIELD (E from the edge pass), HDS_DIFFUSE_TEXTURE, HDS_AOVS.
+#include "pass_surface_common.glsl"
+#include "hds_toon.glsl"
+
+#define HDS_MAX_LIGHTS 8
+uniform ToonParams uToon;
+uniform ShadingLight uLights[HDS_MAX_LIGHTS];
+uniform int uLightCount;
+uniform int uUseDisplayColor;  // fallback materials are tinted by displayColor
+uniform float uPrimId;         // AOV id: 1 + the prim's index
+#ifdef HDS_DIFFUSE_TEXTURE
+uniform sampler2D uDiffuseTexture;
+#endif
+#ifdef HDS_EDGE_FIELD
+uniform sampler2D uEdgeDistance;  // d_E in pixels at this pass's (supersampled) resolution
+uniform float uEdgeWidthPixels;   // this material's field width (Eq. 5.10)
+#endif
+
+layout(location = 0) out vec4 oColor;
+#ifdef HDS_AOVS
+layout(location = 1) out vec4 oNormal;
+layout(location = 2) out vec4 oPosition;  // xyz world position, w: view depth
+layout(location = 3) out float oId;
+#endif
+
+void main() {
+  ToonSurface s;
+  s.P = vPosition;
+  s.N = surfaceNormal();
+  s.V = surfaceViewVector();
+  s.diffuseOffset = vDiffuseOffset;
+  s.specularOffset = vSpecularOffset;
+  s.E = 0.0f;
+#ifdef HDS_EDGE_FIELD
+  s.E = hdsEdgeIntensity(texelFetch(uEdgeDistance, ivec2(gl_FragCoord.xy), 0).r, uEdgeWidthPixels);
+#endif
+  s.D = vSt.y;
+
+  ToneOffsets diffuseThresholds = hdsToneOffsets(uToon.diffuseEffects, s.E, s.D);
+  ToneOffsets specularThresholds = hdsToneOffsets(uToon.specularEffects, s.E, s.D);
+  ToonAccum accum = hdsToonAccumBegin();
+  for (int i = 0; i < uLightCount; ++i) {
+    ToonLightResult r = hdsToonLight(uToon, s, uLights[i], diffuseThresholds, specularThresholds);
+    accum = hdsToonAccumAdd(accum, r, uToon.lightCombine);
+  }
+  vec3 tint = uUseDisplayColor != 0 ? vDisplayColor : vec3(1.0f);
+#ifdef HDS_DIFFUSE_TEXTURE
+  // Textures are uploaded bottom row first (shading/texture.h), so st samples them directly.
+  tint *= texture(uDiffuseTexture, vSt).rgb;
+#endif
+  oColor = vec4(hdsToonResolve(accum, uToon, tint), 1.0f);
+#ifdef HDS_AOVS
+  oNormal = vec4(s.N, 0.0f);
+  oPosition = vec4(vPosition, -(uView * vec4(vPosition, 1.0f)).z);
+  oId = uPrimId;
+#endif
+}

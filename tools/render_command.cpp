@@ -1,0 +1,261 @@
+// hdstylized render: renders frames of a stage to EXR/PNG through the render delegate.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "delegate/frame_spec.h"
+#include "delegate/image_writer.h"
+#include "delegate/render_delegate.h"
+#include "delegate/render_index.h"
+#include "delegate/scene_delegate.h"
+#include "schemas/stage.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+namespace hds {
+
+namespace {
+
+const char* kRenderUsage =
+    "usage: hdstylized render STAGE -o OUTPUT [options]\n"
+    "       hdstylized render --egl-info\n"
+    "\n"
+    "  -o, --output PATH     image path; a run of '#' is the zero-padded frame number\n"
+    "                        (out.####.exr); .exr holds every AOV, .png/.jpg/.tif the color\n"
+    "  --frames SPEC         frames: 12, 1-48, 1:48, 1-48x2, lists 1,5,10-12\n"
+    "                        (default: the stage's start time code)\n"
+    "  --camera PATH         camera prim (default: the render settings' camera, the first\n"
+    "                        camera, or a camera framing the stage)\n"
+    "  --res WxH             output resolution (default: RenderSettings resolution, 1920x1080)\n"
+    "  --aov LIST            color,depth,normal,id,position (default: color)\n"
+    "  --supersample N       N×N samples per pixel, box filtered (default: stylized:supersample)\n"
+    "  --subdiv N            uniform subdivision level for every mesh (default: settings)\n"
+    "  --edge-method M       exact (default) or sparse (the thesis's M samples)\n"
+    "  --edge-samples M      samples of the sparse edge method (default: stylized:edge:samples)\n"
+    "  --precision P         float (default) or half color targets\n"
+    "  --stats FILE          per-frame JSON: passes, refined/evaluated meshes, bytes, ms\n"
+    "  --egl-info            print the EGL platform and GL renderer chosen, then exit\n";
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void OnInterrupt(int) { gInterrupted = true; }
+
+struct RenderOptions {
+  std::string stage, output, frames, camera, statsFile;
+  RenderRequest request;
+  int subdiv = -1;
+  bool eglInfo = false;
+  std::vector<std::string> aovs = {"color"};
+};
+
+// Usage errors print one line and return false.
+bool ParseRenderArgs(int argc, char** argv, RenderOptions* o) {
+  ArgReader args(argc, argv, "render");
+  while (args.Next()) {
+    const std::string& a = args.flag();
+    if (a == "-o" || a == "--output") { if (!args.Value(&o->output)) return false; }
+    else if (a == "--frames") { if (!args.Value(&o->frames)) return false; }
+    else if (a == "--camera") { if (!args.Value(&o->camera)) return false; }
+    else if (a == "--stats") { if (!args.Value(&o->statsFile)) return false; }
+    else if (a == "--res") {
+      std::string v;
+      if (!args.Value(&v)) return false;
+      int w = 0, h = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+          w <= 0 || h <= 0 || w > 32768 || h > 32768)
+        return args.Fail("--res expects WxH with 1..32768 pixels each, got '" + v + "'");
+      o->request.resolution = glm::ivec2(w, h);
+    } else if (a == "--aov") {
+      std::string v;
+      if (!args.Value(&v)) return false;
+      o->aovs = SplitList(v);
+      for (const std::string& aov : o->aovs)
+        if (aov != "color" && aov != "depth" && aov != "normal" && aov != "id" && aov != "position")
+          return args.Fail("unknown AOV '" + aov + "' (color, depth, normal, id, position)");
+    } else if (a == "--supersample") {
+      if (!args.IntValue(&o->request.supersample, 1, 16)) return false;
+    } else if (a == "--subdiv") {
+      if (!args.IntValue(&o->subdiv, 0, 8)) return false;
+    } else if (a == "--edge-samples") {
+      if (!args.IntValue(&o->request.edgeSamples, 1, 256)) return false;
+    } else if (a == "--edge-method") {
+      std::string v;
+      if (!args.Value(&v)) return false;
+      if (v == "exact") o->request.edgeMethod = EdgeFieldMethod::Exact;
+      else if (v == "sparse") o->request.edgeMethod = EdgeFieldMethod::Sparse;
+      else return args.Fail("--edge-method expects exact or sparse, got '" + v + "'");
+    } else if (a == "--precision") {
+      std::string v;
+      if (!args.Value(&v)) return false;
+      if (v == "float") o->request.precision = ColorPrecision::Float32;
+      else if (v == "half") o->request.precision = ColorPrecision::Float16;
+      else return args.Fail("--precision expects float or half, got '" + v + "'");
+    } else if (a == "--egl-info") {
+      o->eglInfo = true;
+    } else if (a == "-h" || a == "--help") {
+      std::fputs(kRenderUsage, stdout);
+      std::exit(0);
+    } else if (!a.empty() && a[0] == '-') {
+      return args.Fail("unknown option '" + a + "'");
+    } else if (o->stage.empty()) {
+      o->stage = a;
+    } else {
+      return args.Fail("unexpected argument '" + a + "' (one STAGE only)");
+    }
+  }
+  if (o->eglInfo) return true;
+  if (o->stage.empty()) return args.Fail("missing STAGE");
+  if (o->output.empty()) return args.Fail("missing -o OUTPUT");
+  for (const std::string& aov : o->aovs) {
+    o->request.wantDepth |= aov == "depth";
+    o->request.wantNormal |= aov == "normal";
+    o->request.wantId |= aov == "id";
+    o->request.wantPosition |= aov == "position";
+  }
+  return true;
+}
+
+ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>& aovs, double frame) {
+  ImageLayers layers;
+  layers.width = r.width;
+  layers.height = r.height;
+  for (const std::string& aov : aovs) {
+    ImageLayer layer;
+    layer.name = aov;
+    if (aov == "color") {
+      layer.channels = {"R", "G", "B", "A"};
+      layer.values = r.color;
+    } else if (aov == "depth") {
+      layer.channels = {"Z"};
+      layer.values = r.depth;
+    } else if (aov == "normal") {
+      layer.channels = {"N.X", "N.Y", "N.Z"};
+      layer.values = r.normal;
+    } else if (aov == "position") {
+      layer.channels = {"P.X", "P.Y", "P.Z"};
+      layer.values = r.position;
+    } else if (aov == "id") {
+      layer.channels = {"id"};
+      layer.storage = ChannelStorage::Uint;
+      layer.uintValues.reserve(r.id.size());
+      for (float v : r.id) layer.uintValues.push_back(uint32_t(v + 0.5f));
+    }
+    layers.layers.push_back(std::move(layer));
+  }
+  layers.metadata["hds:frame"] = FormatFrameNumber(frame, 1);
+  for (size_t i = 0; i < r.primPaths.size(); ++i)
+    layers.metadata["hds:id:" + std::to_string(i + 1)] = r.primPaths[i];
+  return layers;
+}
+
+nlohmann::json StatsJson(const FrameStats& s) {
+  nlohmann::json ms = nlohmann::json::object();
+  for (const auto& [phase, v] : s.ms) ms[phase] = v;
+  return {{"frame", s.frame},
+          {"passes", s.passes},
+          {"refinedMeshes", s.refinedMeshes},
+          {"evaluatedMeshes", s.evaluatedMeshes},
+          {"uploadedBytes", s.uploadedBytes},
+          {"ms", ms}};
+}
+
+std::string JoinPasses(const std::vector<std::string>& passes) {
+  std::string s;
+  for (const std::string& p : passes) s += (s.empty() ? "" : ",") + p;
+  return s;
+}
+
+}  // namespace
+
+int RunRender(int argc, char** argv) {
+  RenderOptions o;
+  if (!ParseRenderArgs(argc, argv, &o)) {
+    std::fputs(kRenderUsage, stderr);
+    return 2;
+  }
+  std::string error;
+  if (o.eglInfo) {
+    std::unique_ptr<EglContext> context = EglContext::Create(&error);
+    if (!context) return ReportError("render", "no OpenGL 4.5 context: " + error);
+    std::printf("platform: %s\nvendor: %s\nrenderer: %s\nversion: %s\n",
+                context->PlatformName().c_str(), context->Vendor().c_str(),
+                context->Renderer().c_str(), context->Version().c_str());
+    return 0;
+  }
+
+  // Everything that can fail without rendering fails first: output, stage, frames, context.
+  if (!CheckWritable(o.output, &error)) return ReportError("render", error);
+  Diagnostics diag;
+  std::unique_ptr<Stage> stage = Stage::Open(o.stage, diag);
+  PrintDiagnostics(diag);
+  if (!stage) return 1;
+  std::vector<double> frames;
+  if (o.frames.empty()) {
+    frames = {stage->timeRange().startTimeCode};
+  } else if (!ParseFrameSpec(o.frames, &frames, &error)) {
+    return ReportError("render", error);
+  }
+  OutputPattern pattern;
+  if (!MakeOutputPattern(o.output, frames, &pattern, &error)) return ReportError("render", error);
+  if (!o.statsFile.empty() && !CheckWritable(o.statsFile + ".png", &error))
+    return ReportError("render", "--stats: " + error);
+
+  std::unique_ptr<RenderDelegate> renderDelegate = RenderDelegate::Create(&error);
+  if (!renderDelegate) return ReportError("render", "no OpenGL 4.5 context: " + error);
+
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  Diagnostics frameDiag;
+  SceneDelegate sceneDelegate(*stage, frameDiag);
+  RenderIndex index(sceneDelegate);
+  index.Populate();
+
+  nlohmann::json statsFrames = nlohmann::json::array();
+  size_t reported = 0;
+  for (double frame : frames) {
+    if (gInterrupted) {
+      std::fprintf(stderr, "hdstylized render: interrupted; frames written so far are complete\n");
+      return 130;
+    }
+    using Clock = std::chrono::steady_clock;
+    FrameStats stats;
+    stats.frame = frame;
+    auto start = Clock::now();
+    index.SetTime(frame);
+    index.Sync(o.subdiv, stats);
+    stats.AddTime("sync", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+
+    RenderResult result;
+    const bool rendered = renderDelegate->Render(index, sceneDelegate, o.request, stats, &result, frameDiag);
+    // New diagnostics of this frame go out as they happen.
+    for (; reported < frameDiag.All().size(); ++reported)
+      std::fprintf(stderr, "%s\n", frameDiag.All()[reported].Format().c_str());
+    if (!rendered) return 1;
+
+    start = Clock::now();
+    const std::string path = pattern.PathForFrame(frame);
+    if (!WriteImage(path, ToImageLayers(result, o.aovs, frame), &error))
+      return ReportError("render", error);
+    stats.AddTime("write", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    std::fprintf(stderr, "frame %s: %.1f ms (%s) -> %s\n", FormatFrameNumber(frame, 1).c_str(),
+                 stats.TotalMs(), JoinPasses(stats.passes).c_str(), path.c_str());
+    statsFrames.push_back(StatsJson(stats));
+  }
+  if (!o.statsFile.empty()) {
+    nlohmann::json stats = {{"stage", o.stage},
+                            {"renderer", renderDelegate->context().Renderer()},
+                            {"frames", statsFrames}};
+    if (!WriteTextFileAtomic(o.statsFile, stats.dump(2) + "\n", &error))
+      return ReportError("render", error);
+  }
+  return 0;
+}
+
+}  // namespace hds

@@ -1,0 +1,67 @@
+#pragma once
+// Frame output through OpenImageIO. EXR files carry every AOV as named channels of one file;
+// PNG, JPEG and 8-bit TIFF carry the color AOV, linear -> sRGB. Writes are atomic: a temporary
+// file beside the target, renamed over it only once complete.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hds {
+
+// How an EXR stores a layer's channels (8-bit formats always get 8-bit sRGB color).
+enum class ChannelStorage { Half, Float, Uint };
+
+struct ImageLayer {
+  std::string name;                   // AOV: "color", "depth", "normal", "id", ...
+  std::vector<std::string> channels;  // file channel names: {"R","G","B","A"}, {"Z"}, {"N.X",...}
+  ChannelStorage storage = ChannelStorage::Float;
+  // Interleaved (width * height * channels.size()), row 0 = top of the image.
+  std::vector<float> values;         // for Half and Float storage
+  std::vector<uint32_t> uintValues;  // for Uint storage (ids, exact above 2^24)
+};
+
+struct ImageLayers {
+  int width = 0;
+  int height = 0;
+  // The layer named "color" is the one 8-bit formats write. Its RGB is linear and, with an "A"
+  // channel, premultiplied by alpha (the EXR convention).
+  std::vector<ImageLayer> layers;
+  std::map<std::string, std::string> metadata;  // string attributes, e.g. {"hds:frame", "12"}
+
+  const ImageLayer* Find(const std::string& name) const;
+};
+
+// Writes `layers` to `path`, format from the extension (.exr .png .jpg .jpeg .tif .tiff).
+// On failure returns false, fills `error`, removes the temporary file and leaves an existing
+// file at `path` untouched.
+bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error);
+
+// Checks before rendering that `outputPattern`'s directory exists and accepts new files (by
+// creating and removing a probe file) and that its extension is one WriteImage writes and
+// OIIO has a writer for. The directory part is taken literally: frame tokens belong in the
+// file name.
+bool CheckWritable(const std::string& outputPattern, std::string* error);
+
+// An image read back as stored (PNG/TIFF alpha stays straight), one plane per channel in the file's
+// order (OIIO reorders EXR channels: find them by name).
+struct ImageChannel {
+  std::string name;
+  std::string format;                // "half", "float", "uint", "uint8", ...
+  std::vector<float> values;         // width * height, top-down; 8-bit data normalized to [0,1]
+  std::vector<uint32_t> uintValues;  // exact values, for uint channels only
+};
+
+struct LoadedImage {
+  int width = 0;
+  int height = 0;
+  std::vector<ImageChannel> channels;
+  std::map<std::string, std::string> metadata;  // string attributes
+
+  const ImageChannel* Find(const std::string& name) const;
+};
+
+bool ReadImage(const std::string& path, LoadedImage* image, std::string* error);
+
+}  // namespace hds

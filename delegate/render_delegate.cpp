@@ -145,6 +145,60 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
   return true;
 }
 
+const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
+                                              const MaterialPrim& material,
+                                              const FrameSetup& frame, Diagnostics& diag,
+                                              FrameStats& stats, std::string* error) {
+  std::vector<std::string> defines;
+  if (frame.aovs) defines.push_back("HDS_AOVS");
+  if (frame.request->bareLambert) {
+    const GlProgram* program =
+        shaders_->Get("pass_mesh.vert.glsl", "pass_lambert.frag.glsl", defines, error);
+    if (program) {
+      program->Use();
+      program->SetUniform("uLightDirection",
+                          frame.lights.empty() ? glm::vec3(0, 0, 1) : frame.lights[0].dw);
+    }
+    return program;
+  }
+  // Textures first: they decide the variant. A lit sphere without a readable diffuse map
+  // renders as the toon fallback (the load already reported why).
+  const GpuTexture* diffuse = nullptr;
+  const GpuTexture* specular = nullptr;
+  const GpuTexture* stroke = nullptr;
+  if (material.IsLitSphere()) {
+    const LitSphereMaterial& ls = material.material().litSphere;
+    diffuse = TextureFor(ls.diffuseMap, TextureRole::Color, diag, stats);
+    if (!diffuse) return BindMaterial(index, index.MaterialFor(""), frame, diag, stats, error);
+    specular = TextureFor(ls.specularMap, TextureRole::Color, diag, stats);
+    stroke = TextureFor(ls.strokeFile, TextureRole::Data, diag, stats);
+    if (specular) defines.push_back("HDS_SPECULAR_MAP");
+    if (stroke) defines.push_back("HDS_STROKES");
+  } else {
+    diffuse = TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
+    if (diffuse) defines.push_back("HDS_DIFFUSE_TEXTURE");
+  }
+  const bool edge = frame.edgeField && material.usesEdgeField();
+  if (edge) defines.push_back("HDS_EDGE_FIELD");
+  const GlProgram* program =
+      shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
+  if (!program) return nullptr;
+  program->Use();
+  material.SetUniforms(*program, frame.lights);
+  if (material.IsLitSphere()) {
+    ImagePass::BindTexture(*program, "uDiffuseMap", 0, diffuse->id());
+    if (specular) ImagePass::BindTexture(*program, "uSpecularMap", 2, specular->id());
+    if (stroke) ImagePass::BindTexture(*program, "uStrokeMap", 3, stroke->id());
+  } else if (diffuse) {
+    ImagePass::BindTexture(*program, "uDiffuseTexture", 0, diffuse->id());
+  }
+  if (edge) {
+    ImagePass::BindTexture(*program, "uEdgeDistance", 1, edgeField_->distance());
+    program->SetUniform("uEdgeWidthPixels", material.EdgeWidthPixels(float(frame.internalHeight)));
+  }
+  return program;
+}
+
 bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
@@ -166,44 +220,18 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
     for (const MaterialRange& range : draw.ranges) {
-      const MaterialPrim& material = index.MaterialFor(range.materialPath);
-      const GpuTexture* texture =
-          frame.request->bareLambert
-              ? nullptr
-              : TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
-      std::vector<std::string> defines;
-      if (frame.aovs) defines.push_back("HDS_AOVS");
-      const GlProgram* program = nullptr;
-      if (frame.request->bareLambert) {
-        program = shaders_->Get("pass_mesh.vert.glsl", "pass_lambert.frag.glsl", {}, error);
-      } else {
-        if (texture) defines.push_back("HDS_DIFFUSE_TEXTURE");
-        const bool edge = frame.edgeField && material.usesEdgeField();
-        if (edge) defines.push_back("HDS_EDGE_FIELD");
-        program = shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
-      }
+      const GlProgram* program =
+          BindMaterial(index, index.MaterialFor(range.materialPath), frame, diag, stats, error);
       if (!program) return false;
-      program->Use();
       program->SetUniform("uViewProjection", frame.viewProjection);
       program->SetUniform("uView", frame.viewRotation);
       program->SetUniform("uEye", glm::vec3(0.0f));
       program->SetUniform("uViewForward", viewForward);
       program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+      program->SetUniform("uCameraAxes", glm::mat3(glm::inverse(frame.viewRotation)));
       program->SetUniform("uModel", glm::mat4(model));
       program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
       program->SetUniform("uPrimId", float(primIndex));
-      if (frame.request->bareLambert) {
-        program->SetUniform("uLightDirection",
-                            frame.lights.empty() ? glm::vec3(0, 0, 1) : frame.lights[0].dw);
-      } else {
-        material.SetUniforms(*program, frame.lights);
-        if (texture) ImagePass::BindTexture(*program, "uDiffuseTexture", 0, texture->id());
-        if (frame.edgeField && material.usesEdgeField()) {
-          ImagePass::BindTexture(*program, "uEdgeDistance", 1, edgeField_->distance());
-          program->SetUniform("uEdgeWidthPixels",
-                              material.EdgeWidthPixels(float(frame.internalHeight)));
-        }
-      }
       gpuMeshes_.at(path)->Draw(range.firstIndex, range.indexCount);
     }
   }

@@ -44,6 +44,11 @@ class RenderDelegate {
   const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
                                FrameStats& stats);
   bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, std::string* error);
+  // Picks and binds the shading program of `material` for this frame (variant, textures,
+  // material and light uniforms); null with `error` when it cannot be built.
+  const GlProgram* BindMaterial(const RenderIndex& index, const MaterialPrim& material,
+                                const FrameSetup& frame, Diagnostics& diag, FrameStats& stats,
+                                std::string* error);
   bool DrawShading(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
                    FrameStats& stats, std::string* error);
   bool Resolve(const FrameSetup& frame, std::string* error);

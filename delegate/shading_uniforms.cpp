@@ -29,6 +29,19 @@ void SetToonUniforms(const GlProgram& p, const std::string& name, const sl::Toon
   SetToneEffectsUniforms(p, name + ".specularEffects", toon.specularEffects);
 }
 
+void SetLitSphereUniforms(const GlProgram& p, const std::string& name, const sl::LitSphereParams& ls) {
+  p.SetUniform(name + ".specularModel", ls.specularModel);
+  p.SetUniform(name + ".orientation", ls.orientation);
+  p.SetUniform(name + ".highlightTranslate", ls.highlightTranslate);
+  p.SetUniform(name + ".highlightRotate", ls.highlightRotate);
+  p.SetUniform(name + ".highlightScale", ls.highlightScale);
+  p.SetUniform(name + ".rimStrength", ls.rimStrength);
+  p.SetUniform(name + ".rimSize", ls.rimSize);
+  p.SetUniform(name + ".strokeStrength", ls.strokeStrength);
+  p.SetUniform(name + ".edgeWidth", ls.edgeWidth);
+  p.SetUniform(name + ".edgeHeight", ls.edgeHeight);
+}
+
 void SetLightUniforms(const GlProgram& p, const std::string& arrayName,
                       const std::vector<sl::ShadingLight>& lights) {
   for (size_t i = 0; i < lights.size(); ++i) {

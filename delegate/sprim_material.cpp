@@ -62,7 +62,12 @@ void MaterialPrim::SetUniforms(const GlProgram& program,
   SetLightUniforms(program, "uLights", lights);
   program.SetUniform("uLightCount", int(lights.size()));
   program.SetUniform("uUseDisplayColor", useDisplayColor_ ? 1 : 0);
-  if (!IsLitSphere()) SetToonUniforms(program, "uToon", toonParams_);
+  if (IsLitSphere()) {
+    SetLitSphereUniforms(program, "uLitSphere", litSphereParams_);
+    program.SetUniform("uStrokeTiling", material_.litSphere.strokeTiling);
+  } else {
+    SetToonUniforms(program, "uToon", toonParams_);
+  }
 }
 
 }  // namespace hds

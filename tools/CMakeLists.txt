@@ -2,4 +2,5 @@
 # Google Benchmark cases that `hdstylized bench` runs.
 file(GLOB HDS_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
+target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hdstylized PRIVATE hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)

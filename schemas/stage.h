@@ -47,6 +47,7 @@ struct Relationship {
   std::string name;
   std::vector<std::string> targets;  // absolute paths, composed list ops applied
   SourceLocation where;
+  Dictionary metadata;  // bindMaterialAs, ... (strongest per key)
 };
 
 class Prim {

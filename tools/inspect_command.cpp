@@ -24,9 +24,12 @@ const char* kInspectUsage =
 
 const char* SpecifierWord(Specifier s) {
   switch (s) {
-    case Specifier::Def: return "def";
-    case Specifier::Class: return "class";
-    default: return "over";
+    case Specifier::Def:
+      return "def";
+    case Specifier::Class:
+      return "class";
+    default:
+      return "over";
   }
 }
 
@@ -49,8 +52,10 @@ void PrintPrim(const Stage& stage, const Prim& prim, int depth, double time, Dia
   bool defined = prim.specifier() == Specifier::Def;
   if (defined && (prim.IsA("Gprim") || prim.typeName() == "GeomSubset")) {
     std::string material = ComputeBoundMaterial(stage, prim, &diag);
-    if (!material.empty()) out += "  material <" + material + ">";
-    else if (prim.typeName() != "GeomSubset") out += "  (no material)";
+    if (!material.empty())
+      out += "  material <" + material + ">";
+    else if (prim.typeName() != "GeomSubset")
+      out += "  (no material)";
   }
   out += "\n";
   for (const auto& [name, attr] : prim.attributes()) {
@@ -105,7 +110,8 @@ int RunInspect(int argc, char** argv) {
       }
       timeGiven = true;
     } else if (argv[i][0] == '-' || !stagePath.empty()) {
-      std::fprintf(stderr, "hdstylized inspect: unexpected argument '%s'\n%s", argv[i], kInspectUsage);
+      std::fprintf(stderr, "hdstylized inspect: unexpected argument '%s'\n%s", argv[i],
+                   kInspectUsage);
       return 2;
     } else {
       stagePath = argv[i];
@@ -119,7 +125,8 @@ int RunInspect(int argc, char** argv) {
   std::unique_ptr<Stage> stage = Stage::Open(stagePath, diag);
   if (!stage) {
     for (const Diagnostic& d : diag.All()) std::fprintf(stderr, "%s\n", d.Format().c_str());
-    if (diag.All().empty()) std::fprintf(stderr, "hdstylized inspect: cannot open '%s'\n", stagePath.c_str());
+    if (diag.All().empty())
+      std::fprintf(stderr, "hdstylized inspect: cannot open '%s'\n", stagePath.c_str());
     return 1;
   }
   const StageTimeRange& range = stage->timeRange();
@@ -134,8 +141,8 @@ int RunInspect(int argc, char** argv) {
            FormatNumber(range.endTimeCode) + " (" + FormatNumber(range.timeCodesPerSecond) +
            " time codes/s, " + FormatNumber(range.framesPerSecond) + " frames/s)\n";
   else
-    out += "frame range: not authored (" + FormatNumber(range.timeCodesPerSecond) +
-           " time codes/s)\n";
+    out +=
+        "frame range: not authored (" + FormatNumber(range.timeCodesPerSecond) + " time codes/s)\n";
   if (!stage->defaultPrim().empty()) out += "default prim: " + stage->defaultPrim() + "\n";
   out += "layers (" + std::to_string(stage->usedLayers().size()) + "):\n";
   for (const auto& layer : stage->usedLayers()) out += "    " + layer->identifier + "\n";

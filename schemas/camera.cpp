@@ -1,0 +1,68 @@
+#include "schemas/camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "schemas/xformable.h"
+
+namespace hds {
+
+namespace {
+// USD measures apertures and focal length in tenths of a scene unit.
+constexpr double kApertureUnit = 0.1;
+const char* const kCameraAttributes[] = {"projection",
+                                         "focalLength",
+                                         "horizontalAperture",
+                                         "verticalAperture",
+                                         "horizontalApertureOffset",
+                                         "verticalApertureOffset",
+                                         "clippingRange"};
+}  // namespace
+
+glm::dmat4 CameraData::ViewMatrix() const { return glm::inverse(worldTransform); }
+
+glm::dmat4 CameraData::ProjectionMatrix(double aspect) const {
+  if (!(aspect > 0.0)) aspect = 1.0;
+  double nearPlane = clippingRange.x, farPlane = clippingRange.y;
+  // Horizontal aperture kept, vertical one from the image aspect (usdrecord's fit).
+  double width = horizontalAperture;
+  double height = horizontalAperture / aspect;
+  if (orthographic) {
+    double s = kApertureUnit;
+    return glm::ortho((-0.5 * width + horizontalApertureOffset) * s,
+                      (0.5 * width + horizontalApertureOffset) * s,
+                      (-0.5 * height + verticalApertureOffset) * s,
+                      (0.5 * height + verticalApertureOffset) * s, nearPlane, farPlane);
+  }
+  double k = nearPlane / (focalLength > 0.0 ? focalLength : 50.0);
+  return glm::frustum((-0.5 * width + horizontalApertureOffset) * k,
+                      (0.5 * width + horizontalApertureOffset) * k,
+                      (-0.5 * height + verticalApertureOffset) * k,
+                      (0.5 * height + verticalApertureOffset) * k, nearPlane, farPlane);
+}
+
+CameraData ReadCamera(const Prim& camera, double time) {
+  CameraData c;
+  c.path = camera.path();
+  c.orthographic = camera.Get("projection", time).AsString() == "orthographic";
+  c.focalLength = camera.Get("focalLength", time).AsDouble(c.focalLength);
+  c.horizontalAperture = camera.Get("horizontalAperture", time).AsDouble(c.horizontalAperture);
+  c.verticalAperture = camera.Get("verticalAperture", time).AsDouble(c.verticalAperture);
+  c.horizontalApertureOffset =
+      camera.Get("horizontalApertureOffset", time).AsDouble(c.horizontalApertureOffset);
+  c.verticalApertureOffset =
+      camera.Get("verticalApertureOffset", time).AsDouble(c.verticalApertureOffset);
+  c.clippingRange = camera.Get("clippingRange", time).AsVec2(c.clippingRange);
+  c.worldTransform = ComputeWorldTransform(camera, time);
+  return c;
+}
+
+bool IsCameraTimeVarying(const Prim& camera) {
+  if (IsTransformTimeVarying(camera)) return true;
+  for (const char* name : kCameraAttributes) {
+    const Attribute* a = camera.GetAttribute(name);
+    if (a && a->IsTimeVarying()) return true;
+  }
+  return false;
+}
+
+}  // namespace hds

@@ -58,12 +58,13 @@ def mirrored(stroke):
 # strokes do not depend on their order.
 STROKES = (
     [((0.0, 0.55, -0.80), 0.70, (0.0, 0.05, -0.05)),   # round back of the skull
-     ((0.0, -0.30, 0.95), 0.75, (0.0, -0.02, 0.42)),   # the muzzle
+     ((0.0, -0.30, 0.95), 0.70, (0.0, -0.04, 0.60)),   # the muzzle
      ((0.0, -0.20, 0.98), 0.36, (0.0, 0.07, 0.12)),    # nose pad
      ((0.0, -0.70, 0.60), 0.40, (0.0, -0.04, 0.12)),   # chin
      ((0.0, -1.0, -0.20), 0.60, (0.0, -0.22, -0.02)),  # neck
      ((0.0, 0.35, 0.94), 0.18, (0.0, -0.02, -0.04))]   # a dip between the brows
-    + mirrored(((0.30, -0.35, 0.88), 0.40, (0.08, 0.0, 0.20)))    # a broad snout
+    + mirrored(((0.30, -0.35, 0.88), 0.40, (0.06, 0.0, 0.22)))    # a broad snout
+    + mirrored(((0.74, -0.45, 0.50), 0.35, (-0.08, 0.0, 0.0)))    # hollows under the cheeks
     + mirrored(((0.37, 0.40, 0.84), 0.34, (0.03, 0.05, 0.17)))    # brow ridges
     + mirrored(((0.38, 0.15, 0.92), 0.24, (0.0, -0.01, -0.10)))   # eye sockets
     + mirrored(((0.11, -0.20, 0.97), 0.09, (0.0, 0.0, -0.06)))    # nostrils
@@ -248,7 +249,7 @@ def eye_cage(side):
     pupil = []
     for f, face in enumerate(cage.faces()):
         cz = sum(cage.points[v][2] for v in face) / len(face)
-        if cz > 0.8:
+        if cz > 0.75:
             pupil.append(f)
     points = []
     for (x, y, z) in cage.points:
@@ -274,7 +275,7 @@ def key_light_position(frame):
 
 
 RIM_DIRECTION = shapes.normalize((-0.55, -0.35, 0.75))  # from behind upper right, toward camera
-CAMERA_POSITION = (1.8, 0.7, 5.4)
+CAMERA_POSITION = (3.1, 0.8, 4.6)
 CAMERA_TARGET = (0.0, 0.22, 0.0)
 
 MESH_ROOT = "/Demo/Creature/Geom"
@@ -375,7 +376,7 @@ def build_looks():
     materials = [
         toon_material(
             "Skin",
-            [(0.16, 0.27, 0.34), (0.33, 0.56, 0.52), (0.62, 0.84, 0.64)], [-1.0, -0.05, 0.55],
+            [(0.16, 0.27, 0.34), (0.33, 0.56, 0.52), (0.62, 0.84, 0.64)], [-1.0, 0.12, 0.62],
             [(0.0, 0.0, 0.0), (0.30, 0.32, 0.26)], [-1.0, 0.93],
             doc="Teal skin: shadow, mid and light tones, a small soft-gold blinn highlight."),
         toon_material(

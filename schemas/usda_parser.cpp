@@ -245,7 +245,6 @@ class UsdaParser {
   std::unique_ptr<Layer> Parse() {
     auto layer = std::make_unique<Layer>();
     layer->identifier = identifier_;
-    layer->pseudoRoot.specifier = Specifier::Def;
     ParseHeader();
     s_.Skip();
     if (s_.Peek() == '(') ParseLayerMetadata(*layer);
@@ -1003,7 +1002,7 @@ class UsdaParser {
     PropertySpec& prop = FindOrAddProperty(prim, name, at);
     prop.typeName = typeName + (isArray ? "[]" : "");
     prop.custom = prop.custom || custom;
-    prop.variability = variability;
+    if (variability == Variability::Uniform) prop.variability = variability;
     const std::string what = "attribute '" + name + "'";
     const char* statementEnd = s_.pos();
     s_.Skip();
@@ -1057,7 +1056,7 @@ class UsdaParser {
     PropertySpec& prop = FindOrAddProperty(prim, name, at);
     prop.isRelationship = true;
     prop.custom = prop.custom || custom;
-    prop.variability = variability;
+    if (variability == Variability::Uniform) prop.variability = variability;
     const char* statementEnd = s_.pos();
     s_.Skip();
     bool hadValue = false;

@@ -291,9 +291,9 @@ class UsdaScanner {
     const char c = *at;
     if (c == '\n' || c == '\r') return "end of line";
     const char* q = at;
-    if (IsIdentChar(c)) {
+    if (IsIdentStart(c)) {
       while (q < end_ && (IsIdentChar(*q) || *q == ':') && q - at < 40) ++q;
-    } else if (c == '-' || c == '+' || c == '.') {
+    } else if (IsDigit(c) || c == '-' || c == '+' || c == '.') {
       ++q;
       while (q < end_ && (IsIdentChar(*q) || *q == '.' || *q == '-' || *q == '+') && q - at < 40)
         ++q;

@@ -6,19 +6,17 @@
 #include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
-#include <opensubdiv/osd/bufferDescriptor.h>
-#include <opensubdiv/osd/cpuEvaluator.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <mutex>
 
 namespace hds {
 
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
-namespace Osd = OpenSubdiv::Osd;
 
 namespace {
 
@@ -40,7 +38,21 @@ void InstallFarCallbacks() {
   });
 }
 
-// `width` floats per element, the primvar type Far::PrimvarRefiner interpolates.
+// Row views over float arrays: the primvar types Far::StencilTable and Far::PrimvarRefiner
+// interpolate (Clear + AddWithWeight). Common widths get fixed-size rows so the weighted sums
+// unroll; measured about twice as fast as Osd::CpuEvaluator's generic-width kernel for xyz.
+template <int W>
+struct FixedRow {
+  float v[W];
+  void Clear() {
+#pragma GCC unroll 4
+    for (int i = 0; i < W; ++i) v[i] = 0.0f;
+  }
+  void AddWithWeight(const FixedRow& src, float weight) {
+#pragma GCC unroll 4
+    for (int i = 0; i < W; ++i) v[i] += weight * src.v[i];
+  }
+};
 struct FloatRow {
   float* data;
   int width;
@@ -53,6 +65,59 @@ struct FloatRows {
   float* base;
   int width;
   FloatRow operator[](int i) const { return {base + size_t(i) * width, width}; }
+};
+
+// Calls fn(srcRows, dstRows) with row views of `width` floats.
+template <class Fn>
+void WithRows(const float* src, float* dst, int width, Fn&& fn) {
+  switch (width) {
+    case 1:
+      return fn(reinterpret_cast<const FixedRow<1>*>(src), reinterpret_cast<FixedRow<1>*>(dst));
+    case 2:
+      return fn(reinterpret_cast<const FixedRow<2>*>(src), reinterpret_cast<FixedRow<2>*>(dst));
+    case 3:
+      return fn(reinterpret_cast<const FixedRow<3>*>(src), reinterpret_cast<FixedRow<3>*>(dst));
+    case 4:
+      return fn(reinterpret_cast<const FixedRow<4>*>(src), reinterpret_cast<FixedRow<4>*>(dst));
+    default:
+      return fn(FloatRows{const_cast<float*>(src), width}, FloatRows{dst, width});
+  }
+}
+
+// Records the limit tangent masks Far::PrimvarRefiner::Limit applies, as sparse rows: a
+// source "value" is its vertex index, a destination appends (index, weight) to its row.
+struct MaskSource {
+  int index;
+};
+struct MaskSources {
+  MaskSource operator[](int i) const { return {i}; }
+};
+struct MaskRows {
+  std::vector<int> offsets;  // row r is [offsets[r], offsets[r + 1])
+  std::vector<int> indices;
+  std::vector<float> weights;
+};
+struct MaskRecorder {
+  MaskRows* rows;
+  int row;
+  void Clear() {  // Limit visits the vertices in order, clearing each row before adding to it
+    while (int(rows->offsets.size()) <= row) rows->offsets.push_back(int(rows->indices.size()));
+  }
+  void AddWithWeight(MaskSource s, float weight) {
+    rows->indices.push_back(s.index);
+    rows->weights.push_back(weight);
+  }
+};
+struct MaskRecorders {
+  MaskRows* rows;
+  MaskRecorder operator[](int i) const { return {rows, i}; }
+};
+struct IgnoredRow {
+  void Clear() {}
+  void AddWithWeight(MaskSource, float) {}
+};
+struct IgnoredRows {
+  IgnoredRow operator[](int) const { return {}; }
 };
 
 bool ParseBoundary(const std::string& token, Sdc::Options::VtxBoundaryInterpolation* out) {
@@ -119,10 +184,7 @@ using StencilPtr = std::unique_ptr<const Far::StencilTable>;
 
 void ApplyStencils(const Far::StencilTable& table, const float* coarse, int width, float* refined) {
   if (table.GetNumStencils() == 0) return;
-  Osd::BufferDescriptor desc(0, width, width);
-  Osd::CpuEvaluator::EvalStencils(coarse, desc, refined, desc, &table.GetSizes()[0],
-                                  &table.GetOffsets()[0], &table.GetControlIndices()[0],
-                                  &table.GetWeights()[0], 0, table.GetNumStencils());
+  WithRows(coarse, refined, width, [&](auto src, auto dst) { table.UpdateValues(src, dst); });
 }
 
 }  // namespace
@@ -135,6 +197,14 @@ struct MeshRefiner::Impl {
   StencilPtr vertexStencils, varyingStencils;
   std::vector<StencilPtr> faceVaryingStencils;
   std::vector<int> coarseFVarValues;
+  // Limit tangent masks of the finest vertices, recorded once so per-frame limit normals are
+  // weighted sums instead of Far's per-call mask computation. Compact: neighbour indices per
+  // vertex plus a small table of distinct (tangent1, tangent2) weight patterns, since most
+  // vertices are regular and share one; this halves the memory traffic per frame.
+  std::vector<int> tangentOffsets;  // per finest vertex + 1, into tangentNeighbours
+  std::vector<int> tangentNeighbours;
+  std::vector<int> tangentPattern;    // per finest vertex: its first pair in tangentWeights
+  std::vector<float> tangentWeights;  // (tangent1, tangent2) weight pairs
 
   std::vector<uint32_t> triangles;  // draw-vertex indices
   std::vector<uint32_t>
@@ -150,6 +220,7 @@ struct MeshRefiner::Impl {
   bool BuildRefiner(std::string* error);
   void BuildStencils();
   void BuildDrawMesh();
+  void RecordLimitTangentMasks();
   void LevelByLevel(int kind, int channel, const float* coarse, int width,
                     std::vector<float>* refined) const;
   void AreaWeightedNormals(const float* positions, std::vector<float>* normals) const;
@@ -331,6 +402,43 @@ void MeshRefiner::Impl::BuildStencils() {
   }
 }
 
+void MeshRefiner::Impl::RecordLimitTangentMasks() {
+  SubdivisionScheme scheme = input.topology.scheme;
+  if (scheme != SubdivisionScheme::CatmullClark && scheme != SubdivisionScheme::Loop) return;
+  const int n = RefinedVertices();
+  MaskRows masks1, masks2;
+  for (MaskRows* rows : {&masks1, &masks2}) {
+    rows->offsets.reserve(size_t(n) + 1);
+    rows->indices.reserve(size_t(n) * 9);
+    rows->weights.reserve(size_t(n) * 9);
+  }
+  MaskSources src;
+  IgnoredRows position;
+  MaskRecorders t1{&masks1}, t2{&masks2};
+  Far::PrimvarRefiner(*refiner).Limit(src, position, t1, t2);
+  for (MaskRows* rows : {&masks1, &masks2})
+    while (int(rows->offsets.size()) <= n) rows->offsets.push_back(int(rows->indices.size()));
+  // Far applies both tangent masks over one neighbourhood; anything else stays area-weighted.
+  if (masks1.indices != masks2.indices || masks1.offsets != masks2.offsets) return;
+
+  std::map<std::vector<float>, int> patterns;
+  std::vector<float> key;
+  tangentPattern.resize(size_t(n));
+  for (int v = 0; v < n; ++v) {
+    key.clear();
+    for (int k = masks1.offsets[v]; k < masks1.offsets[v + 1]; ++k)
+      key.insert(key.end(), {masks1.weights[k], masks2.weights[k]});
+    auto found = patterns.find(key);
+    if (found == patterns.end()) {
+      found = patterns.emplace(key, int(tangentWeights.size() / 2)).first;
+      tangentWeights.insert(tangentWeights.end(), key.begin(), key.end());
+    }
+    tangentPattern[v] = found->second;
+  }
+  tangentOffsets = std::move(masks1.offsets);
+  tangentNeighbours = std::move(masks1.indices);
+}
+
 void MeshRefiner::Impl::BuildDrawMesh() {
   const Far::TopologyLevel& finest = Finest();
   const int channels = int(input.faceVaryingIndices.size());
@@ -397,13 +505,14 @@ void MeshRefiner::Impl::LevelByLevel(int kind, int channel, const float* coarse,
   for (int l = 1; l <= level; ++l) {
     std::vector<float>& dstBuf = (l == level) ? *refined : ((l % 2) ? a : b);
     dstBuf.resize(count(l) * size_t(width));
-    FloatRows s{const_cast<float*>(src), width}, d{dstBuf.data(), width};
-    if (kind == 0)
-      primvarRefiner.Interpolate(l, s, d);
-    else if (kind == 1)
-      primvarRefiner.InterpolateVarying(l, s, d);
-    else
-      primvarRefiner.InterpolateFaceVarying(l, s, d, channel);
+    WithRows(src, dstBuf.data(), width, [&](auto s, auto d) {
+      if (kind == 0)
+        primvarRefiner.Interpolate(l, s, d);
+      else if (kind == 1)
+        primvarRefiner.InterpolateVarying(l, s, d);
+      else
+        primvarRefiner.InterpolateFaceVarying(l, s, d, channel);
+    });
     src = dstBuf.data();
   }
 }
@@ -483,6 +592,7 @@ bool MeshRefiner::Build(const RefinerInput& in, std::string* error) {
   }
   m.BuildStencils();
   m.BuildDrawMesh();
+  m.RecordLimitTangentMasks();
   return true;
 }
 
@@ -578,30 +688,31 @@ void MeshRefiner::GatherFaceVaryingToDraw(int channel, const std::vector<float>&
   Gather(impl_->drawFVarValue.at(size_t(channel)), perRefinedValue, width, perDrawVertex);
 }
 
-bool MeshRefiner::HasLimitNormals() const {
-  SubdivisionScheme s = impl_->input.topology.scheme;
-  return impl_->refiner && (s == SubdivisionScheme::CatmullClark || s == SubdivisionScheme::Loop);
-}
+bool MeshRefiner::HasLimitNormals() const { return !impl_->tangentPattern.empty(); }
 
 void MeshRefiner::ComputeNormals(const std::vector<float>& refinedPositions,
                                  std::vector<float>* normals) const {
   const Impl& m = *impl_;
-  if (!m.refiner || refinedPositions.size() < size_t(m.RefinedVertices()) * 3)
-    return normals->clear();
+  const int n = m.refiner ? m.RefinedVertices() : 0;
+  if (!m.refiner || refinedPositions.size() < size_t(n) * 3) return normals->clear();
   if (!HasLimitNormals()) return m.AreaWeightedNormals(refinedPositions.data(), normals);
 
-  const int n = m.RefinedVertices();
-  std::vector<float> position(size_t(n) * 3), tan1(size_t(n) * 3), tan2(size_t(n) * 3);
-  FloatRows src{const_cast<float*>(refinedPositions.data()), 3};
-  FloatRows p{position.data(), 3}, t1{tan1.data(), 3}, t2{tan2.data(), 3};
-  Far::PrimvarRefiner(*m.refiner).Limit(src, p, t1, t2);
-
+  using Row = FixedRow<3>;
+  const Row* p = reinterpret_cast<const Row*>(refinedPositions.data());
   normals->resize(size_t(n) * 3);
   std::vector<float> fallback;
   const float sign = m.input.topology.leftHanded ? -1.0f : 1.0f;
   for (int v = 0; v < n; ++v) {
-    Vec3 nrm = Cross({tan1[3 * v], tan1[3 * v + 1], tan1[3 * v + 2]},
-                     {tan2[3 * v], tan2[3 * v + 1], tan2[3 * v + 2]});
+    // Accumulate in registers: the limit tangents are weighted sums over the neighbourhood.
+    float ax = 0, ay = 0, az = 0, bx = 0, by = 0, bz = 0;
+    const float* w = m.tangentWeights.data() + 2 * size_t(m.tangentPattern[v]);
+    for (int k = m.tangentOffsets[v]; k < m.tangentOffsets[v + 1]; ++k, w += 2) {
+      const float* q = p[m.tangentNeighbours[k]].v;
+      ax += w[0] * q[0], ay += w[0] * q[1], az += w[0] * q[2];
+      bx += w[1] * q[0], by += w[1] * q[1], bz += w[1] * q[2];
+    }
+    // The limit normal: the cross product of the limit tangents.
+    Vec3 nrm = Cross({ax, ay, az}, {bx, by, bz});
     float len = Length(nrm);
     float* o = &(*normals)[3 * size_t(v)];
     if (len > 1e-20f && std::isfinite(len)) {
@@ -622,16 +733,19 @@ void MeshRefiner::LimitPositions(const float* coarsePoints, std::vector<float>* 
   RefineVertex(coarsePoints, 3, &refined);
   const int n = m.RefinedVertices();
   limit->resize(size_t(n) * 3);
-  FloatRows src{refined.data(), 3}, p{limit->data(), 3};
+  using Row = FixedRow<3>;
+  const Row* src = reinterpret_cast<const Row*>(refined.data());
+  Row* position = reinterpret_cast<Row*>(limit->data());
   Far::PrimvarRefiner primvarRefiner(*m.refiner);
-  if (!tangent1 && !tangent2) return primvarRefiner.Limit(src, p);
+  if (!tangent1 && !tangent2) return primvarRefiner.Limit(src, position);
   std::vector<float> scratch1, scratch2;
   std::vector<float>& t1 = tangent1 ? *tangent1 : scratch1;
   std::vector<float>& t2 = tangent2 ? *tangent2 : scratch2;
   t1.resize(size_t(n) * 3);
   t2.resize(size_t(n) * 3);
-  FloatRows r1{t1.data(), 3}, r2{t2.data(), 3};
-  primvarRefiner.Limit(src, p, r1, r2);
+  Row* r1 = reinterpret_cast<Row*>(t1.data());
+  Row* r2 = reinterpret_cast<Row*>(t2.data());
+  primvarRefiner.Limit(src, position, r1, r2);
 }
 
 }  // namespace hds

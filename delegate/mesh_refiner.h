@@ -13,10 +13,14 @@
 
 namespace hds {
 
-// How vertex/varying/face-varying data reaches the finest level each frame.
+// How vertex/varying/face-varying data reaches the finest level each call. Measured on a
+// 9.6k-vertex torus cage -> level 3 (614k vertices, tools/bench/bench_subdiv.cpp): the stencil
+// tables cost about 2.5x the rest of Build while RefineVertex is only ~25% faster with them,
+// so they pay off only after several hundred refinements of one topology. LevelByLevel is the
+// default; choose Stencils for long animations of time-varying points.
 enum class RefinementPath {
-  Stencils,     // Far::StencilTable built once in Build (slow build, fastest per frame)
-  LevelByLevel  // Far::PrimvarRefiner level by level per call (no build cost)
+  LevelByLevel,  // Far::PrimvarRefiner level by level per call (no build cost)
+  Stencils       // Far::StencilTable (vertex, varying, each face-varying channel) built once
 };
 
 struct RefinerInput {
@@ -26,7 +30,7 @@ struct RefinerInput {
   // Per face-varying channel (st, faceVarying normals, ...): one value index per face-vertex,
   // in faceVertexIndices layout. Channel c's coarse data has 1 + max(index) values.
   std::vector<std::vector<int>> faceVaryingIndices;
-  RefinementPath path = RefinementPath::Stencils;
+  RefinementPath path = RefinementPath::LevelByLevel;
 };
 
 class MeshRefiner {

@@ -174,6 +174,7 @@ TEST(MeshRefiner, LevelByLevelPathMatchesStencils) {
   for (int i = 0; i < 48; ++i) uv[i] = float((i * 7) % 11);
   MeshRefiner stencils, levels;
   std::string error;
+  in.path = RefinementPath::Stencils;
   ASSERT_TRUE(stencils.Build(in, &error)) << error;
   in.path = RefinementPath::LevelByLevel;
   ASSERT_TRUE(levels.Build(in, &error)) << error;
@@ -191,6 +192,22 @@ TEST(MeshRefiner, LevelByLevelPathMatchesStencils) {
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.size(), size_t(stencils.RefinedFaceVaryingValueCount(0)) * 2);
   for (size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a[i], b[i], 1e-4f);
+  // A wide primvar (5 floats, the generic-width path): xyz plus two extra channels.
+  std::vector<float> wide;
+  for (int v = 0; v < 8; ++v)
+    wide.insert(wide.end(), {cube.points[3 * v], cube.points[3 * v + 1], cube.points[3 * v + 2],
+                             float(v), 1.0f});
+  stencils.RefineVertex(wide.data(), 5, &a);
+  levels.RefineVertex(wide.data(), 5, &b);
+  std::vector<float> xyz;
+  stencils.RefineVertex(cube.points.data(), 3, &xyz);
+  ASSERT_EQ(a.size(), size_t(stencils.RefinedVertexCount()) * 5);
+  ASSERT_EQ(a.size(), b.size());
+  for (int v = 0; v < stencils.RefinedVertexCount(); ++v) {
+    for (int k = 0; k < 5; ++k) ASSERT_NEAR(a[5 * v + k], b[5 * v + k], 1e-5f);
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(a[5 * v + k], xyz[3 * v + k], 1e-6f);
+    ASSERT_NEAR(a[5 * v + 4], 1.0f, 1e-5f);  // weights sum to one
+  }
 }
 
 TEST(MeshRefiner, BoundaryInterpolationKeepsOrRoundsCorners) {

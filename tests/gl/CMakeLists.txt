@@ -5,9 +5,6 @@ set(HDS_GL_SOURCES
   ${CMAKE_SOURCE_DIR}/delegate/gl_program.cpp
   ${CMAKE_SOURCE_DIR}/delegate/gl_framebuffer.cpp
   ${CMAKE_SOURCE_DIR}/delegate/gl_buffer.cpp)
-set(HDS_OUTPUT_SOURCES
-  ${CMAKE_SOURCE_DIR}/delegate/image_writer.cpp
-  ${CMAKE_SOURCE_DIR}/delegate/frame_spec.cpp)
 
 # Real EGL + OpenGL 4.5 (llvmpipe on a machine without GPU); never skipped.
 hds_add_test(gl_context_tests
@@ -15,7 +12,13 @@ hds_add_test(gl_context_tests
   LIBS PkgConfig::EPOXY OpenGL::EGL glm::glm
   LABELS gl)
 
+# OpenImageIO pulls in ~260 shared libraries (seconds per process on a busy machine), so the
+# frame-spec tests, which need none of them, have their own binary.
 hds_add_test(gl_output_tests
-  SOURCES image_writer_test.cpp frame_spec_test.cpp ${HDS_OUTPUT_SOURCES}
+  SOURCES image_writer_test.cpp ${CMAKE_SOURCE_DIR}/delegate/image_writer.cpp
   LIBS OpenImageIO::OpenImageIO
+  LABELS gl)
+
+hds_add_test(gl_frame_spec_tests
+  SOURCES frame_spec_test.cpp ${CMAKE_SOURCE_DIR}/delegate/frame_spec.cpp
   LABELS gl)

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <chrono>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <memory>
@@ -129,8 +130,12 @@ void BM_GlLambert1MTriangles(benchmark::State& state, std::vector<GLenum> format
     glDrawElements(GL_TRIANGLES, scene.indexCount, GL_UNSIGNED_INT, nullptr);
     glFinish();
   };
-  frame();  // untimed: llvmpipe compiles the shader variant on the first draw
+  // Untimed, reported apart: llvmpipe compiles the shader variant on the first draw.
+  const auto start = std::chrono::steady_clock::now();
+  frame();
+  const std::chrono::duration<double, std::milli> first = std::chrono::steady_clock::now() - start;
   for (auto _ : state) frame();
+  state.counters["first_frame_ms"] = first.count();
   glDisable(GL_DEPTH_TEST);
   state.counters["triangles"] = double(scene.indexCount / 3);
   state.SetLabel(scene.context->Renderer());

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <new>
@@ -222,9 +223,10 @@ bool ConvertRaw(RawValue&& raw, const std::string& typeName, bool isArray, Value
 
 // A type for a metadata value nobody declared: from what was written.
 std::string InferTypeName(const RawValue& raw) {
+  // Quoted or bare, text of an unknown key is a token: the writer quotes it and it reads back
+  // the same.
   if (raw.sawAsset) return "asset";
-  if (raw.sawIdentifier && !raw.sawText) return "token";
-  if (raw.sawText || raw.sawPath || raw.sawIdentifier) return "string";
+  if (raw.sawText || raw.sawPath || raw.sawIdentifier) return "token";
   if (raw.sawBool && !raw.tupleElements) return "bool";
   if (raw.tupleElements && !raw.mixedElements) {
     if (raw.nestedTuples && raw.innerTupleSize >= 2 && raw.innerTupleSize <= 4 &&
@@ -923,11 +925,28 @@ class UsdaParser {
     }
   }
 
-  PropertySpec& FindOrAddProperty(PrimSpec& prim, const std::string& name, const char* at) {
-    if (PropertySpec* p = prim.FindProperty(name)) return *p;
+  // The property a statement adds to. A statement that contradicts an earlier one (another
+  // type, or attribute vs relationship) is parsed into a scratch spec and dropped with a warning.
+  PropertySpec& FindOrAddProperty(PrimSpec& prim, const std::string& name, const char* at,
+                                  bool isRelationship, const std::string& typeName) {
+    if (PropertySpec* p = prim.FindProperty(name)) {
+      if (p->isRelationship == isRelationship && p->typeName == typeName) return *p;
+      const auto kind = [](bool rel, const std::string& t) {
+        return rel ? std::string("a relationship") : "type '" + t + "'";
+      };
+      diag_.Warning(s_.Where(at, primPath_),
+                    "property '" + name + "' was declared with " +
+                        kind(p->isRelationship, p->typeName) + " at line " +
+                        std::to_string(p->line) + " and is declared again with " +
+                        kind(isRelationship, typeName) + "; this statement is ignored");
+      scratch_ = PropertySpec{};
+      return scratch_;
+    }
     prim.properties.emplace_back();
     PropertySpec& p = prim.properties.back();
     p.name = name;
+    p.isRelationship = isRelationship;
+    p.typeName = typeName;
     p.line = s_.Line(at);
     return p;
   }
@@ -999,8 +1018,7 @@ class UsdaParser {
                       "'.connect'; attribute '" +
                       name + "' cannot use it");
 
-    PropertySpec& prop = FindOrAddProperty(prim, name, at);
-    prop.typeName = typeName + (isArray ? "[]" : "");
+    PropertySpec& prop = FindOrAddProperty(prim, name, at, false, typeName + (isArray ? "[]" : ""));
     prop.custom = prop.custom || custom;
     if (variability == Variability::Uniform) prop.variability = variability;
     const std::string what = "attribute '" + name + "'";
@@ -1053,8 +1071,7 @@ class UsdaParser {
         s_.Fail(s_.pos() - suffix.size(),
                 "expected '=' after relationship '" + name + "', found '." + suffix + "'");
     }
-    PropertySpec& prop = FindOrAddProperty(prim, name, at);
-    prop.isRelationship = true;
+    PropertySpec& prop = FindOrAddProperty(prim, name, at, true, "");
     prop.custom = prop.custom || custom;
     if (variability == Variability::Uniform) prop.variability = variability;
     const char* statementEnd = s_.pos();
@@ -1096,6 +1113,7 @@ class UsdaParser {
         s_.Fail(at, "expected a time code (a number) or '}' in the time samples of '" + prop.name +
                         "', found " + s_.Describe(at));
       const double time = s_.ReadNumber();
+      if (std::isnan(time)) s_.Fail(at, "a time code cannot be nan");
       Expect(':', "after time code in the time samples of '" + prop.name + "'");
       Value v;
       if (ParseTypedValue(typeName, isArray, v, at, what + " at time " + s_.Describe(at)))
@@ -1139,6 +1157,7 @@ class UsdaParser {
   std::string identifier_;
   std::string primPath_;
   int depth_ = 0;
+  PropertySpec scratch_;
 };
 
 }  // namespace

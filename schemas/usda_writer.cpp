@@ -34,20 +34,17 @@ bool IsIdentifier(const std::string& s, bool allowNamespaces) {
   return true;
 }
 
-// Words that mean something else when written bare as a value.
-bool IsReservedValueWord(const std::string& s) {
-  return s == "None" || s == "true" || s == "false" || s == "inf" || s == "nan";
-}
-
 // Metadata keys this writer emits from dedicated Layer/PrimSpec fields instead.
 bool IsPrimFieldKey(const std::string& key) {
   return key == "references" || key == "payload" || key == "inherits" || key == "specializes" ||
          key == "apiSchemas" || key == "variantSets" || key == "variants";
 }
 
-// `reorder nameChildren/properties` are body statements, kept as prim metadata by the parser.
-bool IsBodyReorderKey(const std::string& key) {
-  return key == "reorder nameChildren" || key == "reorder properties";
+// `reorder nameChildren/properties` statements in a prim body are kept by the parser as prim
+// metadata of that name holding a token array.
+bool IsBodyReorder(const std::string& key, const Value& v) {
+  return (key == "reorder nameChildren" || key == "reorder properties") && v.IsText() &&
+         v.isArray() && v.typeName() == "token";
 }
 
 // Keys the parser stores with their list-op keyword ("prepend foo").
@@ -58,51 +55,6 @@ bool IsWritableMetadataKey(const std::string& key) {
   if (op != "prepend" && op != "append" && op != "delete" && op != "add" && op != "reorder")
     return false;
   return IsIdentifier(key.substr(space + 1), true);
-}
-
-// Types the parser gives metadata keys it knows; must match usda_parser.cpp.
-bool IsKnownMetadataKey(const std::string& key) {
-  static const char* kKnown[] = {"kind",
-                                 "active",
-                                 "instanceable",
-                                 "hidden",
-                                 "doc",
-                                 "comment",
-                                 "documentation",
-                                 "customData",
-                                 "assetInfo",
-                                 "sdrMetadata",
-                                 "clips",
-                                 "customLayerData",
-                                 "expressionVariables",
-                                 "displayName",
-                                 "displayGroup",
-                                 "permission",
-                                 "symmetryFunction",
-                                 "interpolation",
-                                 "elementSize",
-                                 "connectability",
-                                 "renderType",
-                                 "colorSpace",
-                                 "allowedTokens",
-                                 "bindMaterialAs",
-                                 "defaultPrim",
-                                 "upAxis",
-                                 "metersPerUnit",
-                                 "kilogramsPerUnit",
-                                 "startTimeCode",
-                                 "endTimeCode",
-                                 "startFrame",
-                                 "endFrame",
-                                 "timeCodesPerSecond",
-                                 "framesPerSecond",
-                                 "owner",
-                                 "colorConfiguration",
-                                 "colorManagementSystem",
-                                 "renderSettingsPrimPath"};
-  for (const char* k : kKnown)
-    if (key == k) return true;
-  return false;
 }
 
 class UsdaWriterImpl {
@@ -314,14 +266,7 @@ class UsdaWriterImpl {
     Indent(level);
     out_ += key;
     out_ += " = ";
-    const std::string bareKey = key.substr(key.find(' ') + 1);
-    if (!IsKnownMetadataKey(bareKey) && v.IsText() && v.typeName() == "token" && !v.isArray() &&
-        !v.strings().empty() && IsIdentifier(v.strings()[0], true) &&
-        !IsReservedValueWord(v.strings()[0])) {
-      out_ += v.strings()[0];
-    } else {
-      WriteValue(v, level);
-    }
+    WriteValue(v, level);
     out_ += '\n';
   }
 
@@ -405,8 +350,8 @@ class UsdaWriterImpl {
 
   bool HasPrimMetadata(const PrimSpec& p) const {
     for (const auto& [key, v] : p.metadata)
-      if (!v.IsEmpty() && !IsPrimFieldKey(key) && !IsBodyReorderKey(key) &&
-          key != "reorder rootPrims" && IsWritableMetadataKey(key))
+      if (!v.IsEmpty() && !IsPrimFieldKey(key) && !IsBodyReorder(key, v) &&
+          IsWritableMetadataKey(key))
         return true;
     return !p.references.IsEmpty() || !p.payloads.IsEmpty() || !p.inherits.IsEmpty() ||
            !p.specializes.IsEmpty() || !p.apiSchemas.IsEmpty() || !p.variantSetNames.IsEmpty() ||
@@ -416,8 +361,7 @@ class UsdaWriterImpl {
   void WritePrimMetadata(const PrimSpec& p, int level) {
     out_ += " (\n";
     for (const auto& [key, v] : p.metadata)
-      if (!IsPrimFieldKey(key) && !IsBodyReorderKey(key) && key != "reorder rootPrims")
-        WriteMetadataEntry(key, v, level + 1);
+      if (!IsPrimFieldKey(key) && !IsBodyReorder(key, v)) WriteMetadataEntry(key, v, level + 1);
     auto ref = [&](const Reference& r) { WriteReference(r); };
     auto path = [&](const std::string& s) { WritePath(s); };
     auto str = [&](const std::string& s) { WriteString(s); };
@@ -558,7 +502,7 @@ class UsdaWriterImpl {
 
   void WriteBody(const PrimSpec& p, int level) {
     for (const auto& [key, v] : p.metadata) {
-      if (!IsBodyReorderKey(key) || !v.IsText()) continue;
+      if (!IsBodyReorder(key, v)) continue;
       Indent(level);
       out_ += key;
       out_ += " = ";

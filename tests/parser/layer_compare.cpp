@@ -6,6 +6,8 @@ namespace hds::test {
 
 namespace {
 
+bool SameNumber(double a, double b) { return a == b || (a != a && b != b); }
+
 std::string DiffDict(const Dictionary& a, const Dictionary& b, const std::string& where) {
   for (const auto& [k, v] : a) {
     auto it = b.find(k);
@@ -46,8 +48,8 @@ bool SameItems(const std::vector<std::string>& a, const std::vector<std::string>
 bool SameItems(const std::vector<Reference>& a, const std::vector<Reference>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
-    if (!(a[i] == b[i]) || a[i].layerOffset != b[i].layerOffset ||
-        a[i].layerScale != b[i].layerScale)
+    if (!(a[i] == b[i]) || !SameNumber(a[i].layerOffset, b[i].layerOffset) ||
+        !SameNumber(a[i].layerScale, b[i].layerScale))
       return false;
   return true;
 }
@@ -170,7 +172,7 @@ std::string DiffLayers(const Layer& a, const Layer& b) {
   for (size_t i = 0; i < a.subLayers.size(); ++i) {
     const Reference ra = i < a.subLayerOffsets.size() ? a.subLayerOffsets[i] : Reference{};
     const Reference rb = i < b.subLayerOffsets.size() ? b.subLayerOffsets[i] : Reference{};
-    if (ra.layerOffset != rb.layerOffset || ra.layerScale != rb.layerScale)
+    if (!SameNumber(ra.layerOffset, rb.layerOffset) || !SameNumber(ra.layerScale, rb.layerScale))
       return "subLayer offset of '" + a.subLayers[i] + "' differs";
   }
   return DiffPrim(a.pseudoRoot, b.pseudoRoot, "/");

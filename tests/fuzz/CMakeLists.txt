@@ -1,0 +1,19 @@
+# libFuzzer targets, built only with -DHDS_FUZZ=ON and clang:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DHDS_FUZZ=ON
+#   cmake --build build-fuzz --target fuzz_usda
+#   build-fuzz/bin/fuzz_usda -max_total_time=60 tests/fuzz/corpus_usda
+if(HDS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HDS_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  set(HDS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+                     -fno-omit-frame-pointer)
+  add_executable(fuzz_usda fuzz_usda.cpp
+    ${CMAKE_SOURCE_DIR}/tests/parser/layer_compare.cpp
+    ${CMAKE_SOURCE_DIR}/schemas/usda_parser.cpp ${CMAKE_SOURCE_DIR}/schemas/usda_writer.cpp
+    ${CMAKE_SOURCE_DIR}/schemas/usda_types.cpp ${CMAKE_SOURCE_DIR}/schemas/value.cpp
+    ${CMAKE_SOURCE_DIR}/schemas/layer.cpp ${CMAKE_SOURCE_DIR}/schemas/diagnostics.cpp)
+  target_compile_options(fuzz_usda PRIVATE ${HDS_FUZZ_FLAGS})
+  target_link_options(fuzz_usda PRIVATE ${HDS_FUZZ_FLAGS})
+  target_link_libraries(fuzz_usda PRIVATE glm::glm)
+endif()

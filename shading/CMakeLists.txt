@@ -5,9 +5,12 @@ file(GLOB HDS_GLSL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.gl
 
 # glsl_embedded.cpp: one string per .glsl file, looked up by file name (glsl_library.h).
 set(HDS_GLSL_EMBED ${CMAKE_CURRENT_BINARY_DIR}/glsl_embedded.cpp)
+# The file list reaches the script as one argument: a plain ';' would split it into several.
+string(REPLACE ";" "$<SEMICOLON>" HDS_GLSL_FILES_ARG "${HDS_GLSL_FILES}")
 add_custom_command(OUTPUT ${HDS_GLSL_EMBED}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${HDS_GLSL_EMBED} "-DFILES=${HDS_GLSL_FILES}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HDS_GLSL_EMBED} "-DFILES=${HDS_GLSL_FILES_ARG}"
           -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  VERBATIM
   DEPENDS ${HDS_GLSL_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding GLSL sources")
 

@@ -1,0 +1,216 @@
+#include "shading/texture.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hds {
+namespace {
+
+using OIIO::ImageBuf;
+using OIIO::ImageSpec;
+using OIIO::ROI;
+using OIIO::TypeDesc;
+
+int WrapIndex(int i, int n, TextureWrap wrap) {
+  if (wrap == TextureWrap::Clamp) return std::clamp(i, 0, n - 1);
+  int m = i % n;
+  return m < 0 ? m + n : m;
+}
+
+// Image rows (top-down) <-> texture rows (bottom-up).
+std::vector<float> FlipRows(const std::vector<float>& in, int width, int height, int channels) {
+  std::vector<float> out(in.size());
+  size_t row = static_cast<size_t>(width) * channels;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(in.begin() + row * y, row, out.begin() + row * (height - 1 - y));
+  }
+  return out;
+}
+
+bool IsLinearName(const std::string& colorSpace) {
+  std::string s = colorSpace;
+  std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+  return s == "linear" || s == "scene_linear" || s == "lin_srgb" || s == "raw";
+}
+
+}  // namespace
+
+std::optional<Texture> Texture::Load(const std::string& path, TextureRole role, Diagnostics& diag) {
+  SourceLocation where{path, 0, 0, ""};
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    diag.Error(where, "cannot read texture: " + OIIO::geterror());
+    return std::nullopt;
+  }
+  ImageSpec spec = in->spec();
+  int channels = std::min(spec.nchannels, 4);
+  if (spec.width <= 0 || spec.height <= 0 || channels <= 0) {
+    diag.Error(where, "texture has no pixels (expected a width, height and channels > 0)");
+    return std::nullopt;
+  }
+  std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * channels);
+  if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, pixels.data())) {
+    diag.Error(where, "cannot read texture pixels: " + in->geterror());
+    return std::nullopt;
+  }
+  in->close();
+
+  bool decodeSrgb = role == TextureRole::Color && !spec.format.is_floating_point() &&
+                    !IsLinearName(spec.get_string_attribute("oiio:ColorSpace"));
+  if (decodeSrgb) {
+    // colorconvert treats a 2-channel image as color + color: give gray its RGB(A) first.
+    ImageSpec bufSpec(spec.width, spec.height, channels, TypeDesc::FLOAT);
+    ImageBuf buf(bufSpec, pixels.data());
+    ImageBuf color;
+    if (channels == 1) {
+      color = OIIO::ImageBufAlgo::channels(buf, 3, {0, 0, 0});
+    } else if (channels == 2) {
+      color = OIIO::ImageBufAlgo::channels(buf, 4, {0, 0, 0, 1});
+    } else {
+      color.copy(buf);
+    }
+    int outChannels = color.nchannels();
+    ImageSpec& colorSpec = color.specmod();
+    colorSpec.alpha_channel = outChannels == 4 ? 3 : -1;
+    ImageBuf linear;
+    if (!OIIO::ImageBufAlgo::colorconvert(linear, color, "sRGB", "linear", true)) {
+      diag.Error(where, "cannot decode sRGB texture: " + linear.geterror());
+      return std::nullopt;
+    }
+    channels = outChannels;
+    pixels.assign(static_cast<size_t>(spec.width) * spec.height * channels, 0.0f);
+    linear.get_pixels(ROI(0, spec.width, 0, spec.height, 0, 1, 0, channels), TypeDesc::FLOAT,
+                      pixels.data());
+  }
+  Texture tex = FromTexels(spec.width, spec.height, channels,
+                           FlipRows(pixels, spec.width, spec.height, channels), &diag, path);
+  tex.path_ = path;
+  return tex;
+}
+
+Texture Texture::FromTexels(int width, int height, int channels, std::vector<float> texels,
+                            Diagnostics* diag, const std::string& name) {
+  Texture tex;
+  tex.channels_ = std::clamp(channels, 1, 4);
+  size_t nonFinite = 0;
+  for (float& v : texels) {
+    if (!std::isfinite(v)) {
+      v = 0.0f;
+      ++nonFinite;
+    }
+  }
+  if (nonFinite > 0 && diag) {
+    diag->Warning({name, 0, 0, ""},
+                  std::to_string(nonFinite) + " non-finite texel values (NaN/Inf) replaced by 0");
+  }
+  TextureLevel base;
+  base.width = std::max(width, 1);
+  base.height = std::max(height, 1);
+  base.texels = std::move(texels);
+  base.texels.resize(static_cast<size_t>(base.width) * base.height * tex.channels_, 0.0f);
+  tex.levels_.push_back(std::move(base));
+  tex.BuildMipChain();
+  return tex;
+}
+
+// Each level halves the previous one (rounding down, at least 1) with OpenImageIO's box filter.
+void Texture::BuildMipChain() {
+  while (levels_.back().width > 1 || levels_.back().height > 1) {
+    const TextureLevel& prev = levels_.back();
+    ImageSpec spec(prev.width, prev.height, channels_, TypeDesc::FLOAT);
+    ImageBuf src(spec, const_cast<float*>(prev.texels.data()));
+    TextureLevel next;
+    next.width = std::max(prev.width / 2, 1);
+    next.height = std::max(prev.height / 2, 1);
+    ImageBuf dst = OIIO::ImageBufAlgo::resize(
+        src, "box", 0.0f, ROI(0, next.width, 0, next.height, 0, 1, 0, channels_));
+    next.texels.assign(static_cast<size_t>(next.width) * next.height * channels_, 0.0f);
+    dst.get_pixels(ROI(0, next.width, 0, next.height, 0, 1, 0, channels_), TypeDesc::FLOAT,
+                   next.texels.data());
+    levels_.push_back(std::move(next));
+  }
+}
+
+glm::vec4 Texture::Fetch(int level, int x, int y) const {
+  const TextureLevel& l = levels_[std::clamp(level, 0, levelCount() - 1)];
+  x = std::clamp(x, 0, l.width - 1);
+  y = std::clamp(y, 0, l.height - 1);
+  const float* p = &l.texels[(static_cast<size_t>(y) * l.width + x) * channels_];
+  switch (channels_) {
+    case 1:
+      return glm::vec4(p[0], p[0], p[0], 1.0f);
+    case 2:
+      return glm::vec4(p[0], p[0], p[0], p[1]);
+    case 3:
+      return glm::vec4(p[0], p[1], p[2], 1.0f);
+    default:
+      return glm::vec4(p[0], p[1], p[2], p[3]);
+  }
+}
+
+glm::vec4 Texture::SampleBilinear(int level, glm::vec2 st, TextureWrap wrap) const {
+  const TextureLevel& l = levels_[level];
+  float x = st.x * l.width - 0.5f;
+  float y = st.y * l.height - 0.5f;
+  float x0f = std::floor(x);
+  float y0f = std::floor(y);
+  float fx = x - x0f;
+  float fy = y - y0f;
+  int x0 = static_cast<int>(x0f);
+  int y0 = static_cast<int>(y0f);
+  int xa = WrapIndex(x0, l.width, wrap), xb = WrapIndex(x0 + 1, l.width, wrap);
+  int ya = WrapIndex(y0, l.height, wrap), yb = WrapIndex(y0 + 1, l.height, wrap);
+  glm::vec4 bottom = glm::mix(Fetch(level, xa, ya), Fetch(level, xb, ya), fx);
+  glm::vec4 top = glm::mix(Fetch(level, xa, yb), Fetch(level, xb, yb), fx);
+  return glm::mix(bottom, top, fy);
+}
+
+glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, float lod) const {
+  if (levels_.empty()) return glm::vec4(0.0f);
+  if (!std::isfinite(st.x) || !std::isfinite(st.y)) st = glm::vec2(0.0f);
+  if (filter == TextureFilter::Nearest) {
+    const TextureLevel& l = levels_[0];
+    // Clamp first: an st far outside would overflow the int conversion.
+    float sx = std::clamp(st.x, -1.0e6f, 1.0e6f), sy = std::clamp(st.y, -1.0e6f, 1.0e6f);
+    int x = WrapIndex(static_cast<int>(std::floor(sx * l.width)), l.width, wrap);
+    int y = WrapIndex(static_cast<int>(std::floor(sy * l.height)), l.height, wrap);
+    return Fetch(0, x, y);
+  }
+  st = glm::clamp(st, glm::vec2(-1.0e6f), glm::vec2(1.0e6f));
+  if (filter == TextureFilter::Bilinear) return SampleBilinear(0, st, wrap);
+  float l = std::clamp(std::isfinite(lod) ? lod : 0.0f, 0.0f, static_cast<float>(levelCount() - 1));
+  int l0 = static_cast<int>(std::floor(l));
+  int l1 = std::min(l0 + 1, levelCount() - 1);
+  return glm::mix(SampleBilinear(l0, st, wrap), SampleBilinear(l1, st, wrap), l - l0);
+}
+
+bool WriteImage(const std::string& path, int width, int height, int channels,
+                const std::vector<float>& texels, Diagnostics& diag) {
+  SourceLocation where{path, 0, 0, ""};
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) {
+    diag.Error(where, "cannot write image (unknown format?): " + OIIO::geterror());
+    return false;
+  }
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  TypeDesc format =
+      ext == ".exr" ? TypeDesc::HALF : (ext == ".png" ? TypeDesc::UINT8 : TypeDesc::FLOAT);
+  ImageSpec spec(width, height, channels, format);
+  if (channels == 4) {
+    spec.alpha_channel = 3;
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+  }
+  if (!out->open(path, spec) || !out->write_image(TypeDesc::FLOAT, texels.data()) ||
+      !out->close()) {
+    diag.Error(where, "cannot write image: " + out->geterror());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hds

@@ -1,6 +1,7 @@
 // The raster baseline the renderer's passes are compared against: a 1M-triangle grid at
 // 1920x1080 with a trivial Lambert shader, glFinish per frame (llvmpipe: TOOLCHAIN.md reports
-// ~72 ms into RGBA32F + depth, ~87 ms with 3 targets, ~61 ms into RGBA8).
+// ~72 ms into RGBA32F + depth, ~87 ms with 3 targets, ~61 ms into RGBA8). "CPU" is the whole
+// process (llvmpipe's threads included): on a busy machine it moves less than wall time.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
@@ -142,13 +143,16 @@ void BM_GlLambert1MTriangles(benchmark::State& state, std::vector<GLenum> format
 }
 BENCHMARK_CAPTURE(BM_GlLambert1MTriangles, rgba32f_depth, std::vector<GLenum>{GL_RGBA32F})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_GlLambert1MTriangles, rgba32f_rgba16f_r32f_depth,
                   std::vector<GLenum>{GL_RGBA32F, GL_RGBA16F, GL_R32F})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(BM_GlLambert1MTriangles, rgba8_depth, std::vector<GLenum>{GL_RGBA8})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace

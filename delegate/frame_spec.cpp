@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -39,7 +40,8 @@ bool ParseNumber(const std::string& s, size_t* pos, double* value) {
     any = any || i > fractionBegin;
   }
   if (!any) return false;
-  *value = std::stod(s.substr(*pos, i - *pos));
+  // strtod, not stod: 400 digits give HUGE_VAL (rejected as out of range), not an exception.
+  *value = std::strtod(s.substr(*pos, i - *pos).c_str(), nullptr);
   *pos = i;
   return true;
 }

@@ -85,6 +85,7 @@ TEST(FrameSpec, MalformedSpecsNameTheTextAndTheProblem) {
   EXPECT_TRUE(Contains(ParseError("0-2000000"), "more than 1000000 frames"));
   EXPECT_TRUE(Contains(ParseError("1-2e9"), "unexpected 'e9'"));
   EXPECT_TRUE(Contains(ParseError("5000000000"), "out of range"));
+  EXPECT_TRUE(Contains(ParseError("1-1" + std::string(400, '0')), "out of range"));
 }
 
 std::string PathFor(const std::string& pattern, double frame) {

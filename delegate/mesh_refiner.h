@@ -14,10 +14,10 @@
 namespace hds {
 
 // How vertex/varying/face-varying data reaches the finest level each call. Measured on a
-// 9.6k-vertex torus cage -> level 3 (614k vertices, tools/bench/bench_subdiv.cpp): the stencil
-// tables cost about 2.5x the rest of Build while RefineVertex is only ~25% faster with them,
-// so they pay off only after several hundred refinements of one topology. LevelByLevel is the
-// default; choose Stencils for long animations of time-varying points.
+// 9.6k-vertex torus cage -> level 3 (614k vertices, tools/bench/bench_subdiv.cpp, CPU time):
+// the stencil tables add ~1.7 s to a ~1.3 s Build (~2.3 s with an st channel) and make
+// RefineVertex ~11 ms instead of ~16 ms, so they pay off only after ~300 refinements of one
+// topology. LevelByLevel is the default; choose Stencils for long animations of points.
 enum class RefinementPath {
   LevelByLevel,  // Far::PrimvarRefiner level by level per call (no build cost)
   Stencils       // Far::StencilTable (vertex, varying, each face-varying channel) built once

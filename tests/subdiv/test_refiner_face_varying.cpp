@@ -25,10 +25,10 @@ RefinerInput CubeWithSeparateUvSquares(int level, std::vector<float>* uvs) {
   return in;
 }
 
-TEST(MeshRefinerFaceVarying, SeamVerticesCarryTheUvOfEachSide) {
+void ExpectSeamsSplit(int level) {
+  SCOPED_TRACE("level " + std::to_string(level));
   Cage cube = UnitCube();
   std::vector<float> uvs;
-  const int level = 2;
   MeshRefiner r;
   std::string error;
   ASSERT_TRUE(r.Build(CubeWithSeparateUvSquares(level, &uvs), &error)) << error;
@@ -73,6 +73,10 @@ TEST(MeshRefinerFaceVarying, SeamVerticesCarryTheUvOfEachSide) {
   }
   EXPECT_EQ(cornerVertices, 8);
   EXPECT_EQ(seamVertices, 12 * ((1 << level) - 1));
+}
+
+TEST(MeshRefinerFaceVarying, SeamVerticesCarryTheUvOfEachSide) {
+  for (int level : {0, 1, 3}) ExpectSeamsSplit(level);
 }
 
 TEST(MeshRefinerFaceVarying, SharedUvsKeepOneDrawVertexPerVertex) {

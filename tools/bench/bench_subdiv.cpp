@@ -81,7 +81,9 @@ void BM_SubdivBuild(benchmark::State& state) {
 BENCHMARK(BM_SubdivBuild)
     ->ArgsProduct({{int(RefinementPath::Stencils), int(RefinementPath::LevelByLevel)}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(2);
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 void BM_SubdivRefineVertex(benchmark::State& state) {
   RefinementPath path = RefinementPath(state.range(0));
@@ -96,18 +98,37 @@ void BM_SubdivRefineVertex(benchmark::State& state) {
 BENCHMARK(BM_SubdivRefineVertex)
     ->Arg(int(RefinementPath::Stencils))
     ->Arg(int(RefinementPath::LevelByLevel))
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
+// Arg 1: limit normals (recorded limit-tangent masks); arg 0: area-weighted normals of the
+// same refined triangles (what bilinear and none meshes get), for comparison.
 void BM_SubdivComputeNormals(benchmark::State& state) {
-  const MeshRefiner& r = BuiltRefiner(RefinementPath::Stencils);
+  const bool limit = state.range(0) != 0;
+  static MeshRefiner bilinear;
+  if (!limit && !bilinear.IsBuilt()) {
+    RefinerInput in = TorusInput(RefinementPath::LevelByLevel, false);
+    in.topology.scheme = SubdivisionScheme::Bilinear;
+    std::string error;
+    bilinear.Build(in, &error);
+  }
+  const MeshRefiner& smooth = BuiltRefiner(RefinementPath::LevelByLevel);
+  const MeshRefiner& r = limit ? smooth : bilinear;
   std::vector<float> refined, normals;
-  r.RefineVertex(Torus().points.data(), 3, &refined);
+  smooth.RefineVertex(Torus().points.data(), 3, &refined);
   for (auto _ : state) {
     r.ComputeNormals(refined, &normals);
     benchmark::DoNotOptimize(normals.data());
   }
+  state.SetLabel(r.HasLimitNormals() ? "limit" : "areaWeighted");
 }
-BENCHMARK(BM_SubdivComputeNormals)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SubdivComputeNormals)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 // One animated frame: new points refined, then normals.
 void BM_SubdivFrame(benchmark::State& state) {
@@ -124,7 +145,9 @@ void BM_SubdivFrame(benchmark::State& state) {
 BENCHMARK(BM_SubdivFrame)
     ->Arg(int(RefinementPath::Stencils))
     ->Arg(int(RefinementPath::LevelByLevel))
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace hds

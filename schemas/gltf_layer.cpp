@@ -173,8 +173,21 @@ int ChooseAnimation(const tinygltf::Model& model, const GltfReadOptions& options
   return 0;
 }
 
+// Extensions a file may require and still be read correctly: lights are mapped, quantized
+// attributes are ordinary normalized accessors, the material ones only change looks.
+void CheckRequiredExtensions(const tinygltf::Model& model) {
+  static const char* kReadable[] = {"KHR_lights_punctual", "KHR_mesh_quantization",
+                                    "KHR_materials_unlit", "KHR_materials_emissive_strength",
+                                    "KHR_texture_transform"};
+  for (const std::string& ext : model.extensionsRequired)
+    if (std::none_of(std::begin(kReadable), std::end(kReadable),
+                     [&](const char* k) { return ext == k; }))
+      throw GltfError("extensionsRequired: " + ext + " is not supported");
+}
+
 std::shared_ptr<Layer> BuildLayer(const tinygltf::Model& model, const std::string& path,
                                   Diagnostics& diag, const GltfReadOptions& options) {
+  CheckRequiredExtensions(model);
   BuildContext ctx{model, path, std::filesystem::path(path).parent_path().string(), diag};
   ctx.parents = NodeParents(model);
   const std::vector<int> roots = SceneRoots(model, ctx.parents);
@@ -272,7 +285,16 @@ std::shared_ptr<Layer> ReadGltfLayer(const std::string& path, Diagnostics& diag,
   } catch (const std::exception& e) {  // nlohmann::json may throw on malformed input
     err = e.what();
   }
-  if (!warn.empty()) diag.Warning(where, "tinygltf: " + gltf::Trimmed(warn));
+  // Missing images are reported once, by the material mapping, with the decoded file name.
+  std::string kept;
+  for (size_t start = 0; start < warn.size();) {
+    size_t end = warn.find('\n', start);
+    if (end == std::string::npos) end = warn.size();
+    const std::string line = warn.substr(start, end - start);
+    if (!line.empty() && line.find("for image[") == std::string::npos) kept += line + "\n";
+    start = end + 1;
+  }
+  if (!kept.empty()) diag.Warning(where, "tinygltf: " + gltf::Trimmed(kept));
   if (!ok) {
     diag.Error(where, "not a readable glTF file: " +
                           gltf::Trimmed(err.empty() ? "tinygltf refused it" : err));

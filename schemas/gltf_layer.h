@@ -2,16 +2,35 @@
 // Reads glTF 2.0 files (.gltf / .glb, through tinygltf) into the same Layer data model the USD
 // text parser produces, so composition treats a glTF file as just another layer.
 //
-// Mapping (see docs/gltf.md for the full table):
-// - The default scene (`scene`, else the first scene, else every root node) becomes the prim
-//   hierarchy; each node is an `Xform` (name sanitized, unique among siblings). One root node
-//   is the layer's defaultPrim; several are wrapped in one Xform named after the file.
-// - Each primitive of a mesh is its own `Mesh` prim under the node (a mesh with several
-//   primitives gives several Mesh children, each with its own material binding).
-// - Animation is sampled at load onto integer time codes (24 per second, starting at time
-//   code 0 = animation time 0): node TRS as xformOp time samples, morph weights and skins
-//   evaluated to `points`/`normals` time samples. Static content has no time samples.
-// - Materials become `Material` + `UsdPreviewSurface` under `<defaultPrim>/Materials`.
+// Mapping (every prim is `def`; values typed as USD text would author them):
+// - Hierarchy: the default scene (`scene`, else the first scene, else every root node). Each
+//   node is an `Xform` named after the node (sanitized to an identifier, "Node_<i>" when
+//   unnamed, unique among siblings) with `xformOp:transform` (node `matrix`) or
+//   translate/orient/scale ops and `xformOpOrder`. One root node is the layer's defaultPrim
+//   (so `@file.glb@</NodeName>` and `@file.glb@` name the same prim); several roots, or none,
+//   are wrapped in one Xform named after the file stem. Layer metadata: upAxis "Y",
+//   metersPerUnit 1, and when animated startTimeCode 0, endTimeCode, timeCodesPerSecond 24.
+// - Meshes: each primitive of a mesh is its own `Mesh` child of the node ("<mesh>" for one
+//   primitive, "<mesh>_<i>" for several), each with its own material binding, since USD binds
+//   one material per prim and glTF primitives may differ in attributes. Triangles, strips and
+//   fans become triangles; points and lines are skipped with a warning. POSITION -> points,
+//   NORMAL -> normals, TEXCOORD_n -> primvars:st / stN (v flipped), COLOR_0 ->
+//   primvars:displayColor (+ displayOpacity), `_SHADE_OFFSET` ->
+//   primvars:stylized:diffuseOffset, `_SPECULAR_OFFSET` -> primvars:stylized:specularOffset,
+//   other `_NAME` -> primvars:NAME; all `vertex` interpolation (glTF vertices are per corner).
+//   subdivisionScheme "none" unless the node's or mesh's extras.subdivisionScheme names one.
+// - Animation is sampled at load onto integer time codes: 24 per second, time code 0 = clip
+//   time 0, the last frame reaching the clip's end. Node TRS channels become xformOp time
+//   samples; morph weights and skins (linear blend skinning) are evaluated to points/normals
+//   time samples per frame. Only the first clip plays unless GltfReadOptions names another.
+//   Static content has no time samples at all.
+// - Cameras -> `Camera` (gltf_camera.cpp), KHR_lights_punctual -> DistantLight / SphereLight
+//   (+ ShapingAPI for spots; intensity clamped to 1 so lights show the ramp colors, see
+//   gltf_light.cpp), materials -> `Material` + UsdPreviewSurface (+ UsdUVTexture) under
+//   `<defaultPrim>/Materials`, embedded images cached by content hash under the system temp
+//   folder (gltf_materials.cpp).
+// - Errors: a file tinygltf refuses, or a bad index/range anywhere, returns nullptr with one
+//   error naming the file and the glTF object; a missing texture is a warning.
 
 #include <memory>
 #include <string>

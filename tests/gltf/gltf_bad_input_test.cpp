@@ -151,6 +151,14 @@ TEST_F(GltfBadInput, NodeWithTwoParents) {
             "a tree");
 }
 
+TEST_F(GltfBadInput, UnsupportedRequiredExtension) {
+  const Diagnostic e =
+      ExpectOneError(Triangle(kPositions, "", R"({"attributes": {"POSITION": 0}})",
+                              R"(, "extensionsUsed": ["KHR_draco_mesh_compression"],
+                                                 "extensionsRequired": ["KHR_draco_mesh_compression"])"));
+  EXPECT_EQ(e.message, "extensionsRequired: KHR_draco_mesh_compression is not supported");
+}
+
 TEST_F(GltfBadInput, MissingTextureIsAWarningAndTheMaterialStays) {
   Diagnostics diag;
   std::shared_ptr<Layer> layer = ReadGltfLayer(

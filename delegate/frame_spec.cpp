@@ -189,7 +189,7 @@ bool OutputPattern::Parse(const std::string& pattern, std::string* error) {
       literal(std::string(1, pattern[i++]));
       continue;
     }
-    // %%, %d or %0Nd.
+    // %%, %d or %0Nd (N up to 99).
     size_t j = i + 1;
     if (j < pattern.size() && pattern[j] == '%') {
       literal("%");
@@ -203,8 +203,9 @@ bool OutputPattern::Parse(const std::string& pattern, std::string* error) {
         width += pattern[j++];
     }
     const bool zeroPadded = j > i + 1;
-    if (j < pattern.size() && pattern[j] == 'd' && (!zeroPadded || !width.empty())) {
-      token(width.empty() ? 1 : std::stoi(width));
+    if (j < pattern.size() && pattern[j] == 'd' && (!zeroPadded || !width.empty()) &&
+        width.size() <= 2) {
+      token(std::max(1, width.empty() ? 1 : std::stoi(width)));  // %00d is %d
       i = j + 1;
       continue;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 #include <regex>
@@ -48,6 +49,11 @@ std::string ProgramInfoLog(GLuint program) {
   return log;
 }
 
+// Digits from a regex match; never throws (a 20-digit #line would make std::stoi throw).
+int ToInt(const std::ssub_match& digits) {
+  return int(std::min(std::strtol(digits.str().c_str(), nullptr, 10), long(1) << 30));
+}
+
 std::vector<std::string> SplitLines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -65,7 +71,7 @@ std::set<std::pair<int, int>> ErrorLines(const std::string& infoLog) {
     std::smatch m;
     if (std::regex_search(line, m, mesa) || std::regex_search(line, m, nvidia) ||
         std::regex_search(line, m, generic))
-      result.insert({std::stoi(m[1]), std::stoi(m[2])});
+      result.insert({ToInt(m[1]), ToInt(m[2])});
   }
   return result;
 }
@@ -85,8 +91,8 @@ std::string NumberedSourceExcerpt(const std::string& source, const std::string& 
     logical[i] = {sourceString, lineNumber++};
     std::smatch m;
     if (std::regex_search(lines[i], m, lineDirective)) {
-      lineNumber = std::stoi(m[1]);
-      if (m[2].matched) sourceString = std::stoi(m[2]);
+      lineNumber = ToInt(m[1]);
+      if (m[2].matched) sourceString = ToInt(m[2]);
     }
   }
   std::vector<bool> isError(lines.size(), false), shown(lines.size(), false);

@@ -116,6 +116,7 @@ TEST(OutputPattern, FractionalFrames) {
 TEST(OutputPattern, PrintfStyle) {
   EXPECT_EQ(PathFor("out.%04d.exr", 1), "out.0001.exr");
   EXPECT_EQ(PathFor("out.%d.exr", 42), "out.42.exr");
+  EXPECT_EQ(PathFor("out.%00d.exr", 42), "out.42.exr");
   EXPECT_EQ(PathFor("out.%04d.exr", -5), "out.-0005.exr");
   EXPECT_EQ(PathFor("100%%_%03d.png", 9), "100%_009.png");
   OutputPattern p;
@@ -124,6 +125,8 @@ TEST(OutputPattern, PrintfStyle) {
   EXPECT_TRUE(Contains(error, "unsupported '%s'"));
   EXPECT_FALSE(p.Parse("out.%4d.exr", &error));
   EXPECT_TRUE(Contains(error, "unsupported '%4'"));
+  EXPECT_FALSE(p.Parse("out.%0123456789012345d.exr", &error));
+  EXPECT_TRUE(Contains(error, "unsupported '%0123456789012345d'"));
   EXPECT_FALSE(p.Parse("50%", &error));
   EXPECT_TRUE(Contains(error, "unsupported '%'"));
 }

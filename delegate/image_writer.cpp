@@ -8,12 +8,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <set>
 #include <sstream>
 
@@ -43,10 +44,12 @@ FileKind KindOf(const std::string& ext) {
 
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
 
+// Unique enough beside the pid for temporary names; unlike std::random_device it cannot throw.
 std::string RandomHex() {
-  std::random_device device;
+  static std::atomic<unsigned> counter{0};
+  const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
   char text[16];
-  std::snprintf(text, sizeof text, "%08x", unsigned(device()));
+  std::snprintf(text, sizeof text, "%08x", unsigned(now * 2654435761u) ^ (counter++ << 20));
   return text;
 }
 

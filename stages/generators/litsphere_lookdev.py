@@ -14,8 +14,8 @@ side by side, each with a `StylizedLitSphere` material in one of the thesis' sty
 - Metallic (Fig. 6.22): a gold diffuse map and a specular map of long thin highlights,
   stretched further along the light frame, Phong specular, a darkening rim.
 
-The maps are painted by stages/maps/ (made by the shading tools); paths are relative to this
-layer.
+The maps live in stages/maps/ (painted by shading/litsphere_maps.cpp); asset paths are
+relative to this layer.
 
     python3 stages/generators/litsphere_lookdev.py
 """
@@ -51,6 +51,7 @@ STYLES = [
                "a rim light.",
         "inputs": [
             ("asset", "inputs:diffuseMap", Asset("maps/litsphere_illustrative.png")),
+            ("asset", "inputs:specularMap", Asset("maps/litsphere_illustrative_specular.png")),
             ("token", "inputs:specularModel", Token("blinn")),
             ("token", "inputs:orientation", Token("light")),
             ("float2", "inputs:highlight:translate", (0.12, 0.08)),
@@ -67,7 +68,7 @@ STYLES = [
         "doc": "Fig. 6.22: gold, long thin highlights from the specular map, Phong.",
         "inputs": [
             ("asset", "inputs:diffuseMap", Asset("maps/litsphere_metallic.png")),
-            ("asset", "inputs:specularMap", Asset("maps/litsphere_metallic_spec.png")),
+            ("asset", "inputs:specularMap", Asset("maps/litsphere_metallic_specular.png")),
             ("token", "inputs:specularModel", Token("phong")),
             ("token", "inputs:orientation", Token("light")),
             ("float2", "inputs:highlight:scale", (1.0, 0.45)),

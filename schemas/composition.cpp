@@ -438,7 +438,50 @@ void StageBuilder::AddArcTarget(Node& node, int depth, int arcType, const LayerS
   child->mapTarget = node.path;
   child->offset = offset;
   child->scale = scale;
+  Node* grafted = child.get();
   node.AddChild(std::move(child));
+  if (arcType != kReference && arcType != kPayload) return;
+  // Class arcs inside the referenced index now also apply in the referencing stacks.
+  std::vector<Node*> classArcs;
+  std::vector<Node*> pending = {grafted};
+  while (!pending.empty()) {
+    Node* n = pending.back();
+    pending.pop_back();
+    for (auto& c : n->children) {
+      if (c->arc == kInherit || c->arc == kSpecialize) classArcs.push_back(c.get());
+      pending.push_back(c.get());
+    }
+  }
+  for (Node* c : classArcs) AddImpliedClass(*c->parent, depth, c->arc, c->mapSource, c->order);
+}
+
+void StageBuilder::AddImpliedClass(Node& node, int depth, int arcType, const std::string& classPath,
+                                   int order) {
+  std::string path = classPath;
+  for (Node* cur = &node; cur->parent; cur = cur->parent) {
+    Node* parent = cur->parent;
+    std::string mapped = path;
+    if (!cur->mapSource.empty() && HasPathPrefix(path, cur->mapSource))
+      mapped = ReplacePathPrefix(path, cur->mapSource, cur->mapTarget);
+    bool acrossReference = cur->arc == kReference || cur->arc == kPayload;
+    if (acrossReference && (cur->stack != parent->stack || mapped != path)) {
+      bool present = false;
+      for (const auto& c : parent->children)
+        present |= c->stack == parent->stack && c->path == mapped && c->arc == arcType;
+      if (!present && !IsCycle(*parent, parent->stack, mapped)) {
+        if (const Node* target = SiteIndex(parent->stack, mapped, false)) {
+          auto child = target->Clone();
+          child->arc = arcType;
+          child->depth = depth;
+          child->order = order;
+          child->mapSource = mapped;
+          child->mapTarget = parent->path;
+          parent->AddChild(std::move(child));
+        }
+      }
+    }
+    path = mapped;
+  }
 }
 
 void StageBuilder::AddDirectArcs(Node& node, int depth) {
@@ -464,8 +507,10 @@ void StageBuilder::AddDirectArcs(Node& node, int depth) {
       std::string classPath = MakeAbsolutePath(t.item, node.path);
       const auto& entry = stack.layers[t.layer];
       std::string arcText = std::string(ArcName(arcType)) + " <" + t.item + ">";
-      AddArcTarget(node, depth, arcType, node.stack, classPath, 0.0, 1.0, order++,
+      AddArcTarget(node, depth, arcType, node.stack, classPath, 0.0, 1.0, order,
                    where(t.layer, specIn(t.layer)), arcText);
+      AddImpliedClass(node, depth, arcType, classPath, order);
+      ++order;
       (void)entry;
     }
   }

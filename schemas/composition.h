@@ -52,6 +52,9 @@ class StageBuilder {
   void AddArcTarget(Node& node, int depth, int arcType, const LayerStack* stack,
                     const std::string& targetPath, double offset, double scale, int order,
                     const SourceLocation& where, const std::string& arcText);
+  // A class arc authored inside a reference also applies, mapped, in every referencing layer
+  // stack above it (USD's implied inherits), so the referencing context can override the class.
+  void AddImpliedClass(Node& node, int depth, int arcType, const std::string& classPath, int order);
   bool IsCycle(const Node& node, const LayerStack* stack, const std::string& targetPath) const;
 
   void ComposeChildren(Stage& stage, Prim& parent, const Node& parentIndex);

@@ -36,7 +36,8 @@ void StrokeConstraints(int count, double cap, std::vector<glm::dvec3>& points,
   for (int i = 0; i < count; ++i) {
     const double t = 2.0 * kPi * i / count;
     const double polar = cap * (0.6 + 0.1 * std::sin(5.0 * t));
-    const glm::dvec3 p(std::sin(polar) * std::cos(t), std::sin(polar) * std::sin(t), std::cos(polar));
+    const glm::dvec3 p(std::sin(polar) * std::cos(t), std::sin(polar) * std::sin(t),
+                       std::cos(polar));
     points.push_back(p);
     values.push_back(0.5 - glm::dot(light, p));
   }
@@ -74,9 +75,15 @@ void BM_RbfEvaluate(benchmark::State& state) {
 }
 
 // Table 4.1 rows: {vertices in the stroke region, RBF unknowns}.
-BENCHMARK(BM_RbfSolve)->Args({2011, 68})->Args({8001, 114})->Args({31921, 311})
+BENCHMARK(BM_RbfSolve)
+    ->Args({2011, 68})
+    ->Args({8001, 114})
+    ->Args({31921, 311})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RbfEvaluate)->Args({2011, 68})->Args({8001, 114})->Args({31921, 311})
+BENCHMARK(BM_RbfEvaluate)
+    ->Args({2011, 68})
+    ->Args({8001, 114})
+    ->Args({31921, 311})
     ->Unit(benchmark::kMillisecond);
 
 // A whole boundary stroke (distance field, constraints, solve, evaluation, side checks) on an
@@ -92,7 +99,8 @@ void BM_BoundaryStroke(benchmark::State& state) {
   const std::vector<glm::dvec3> centerline = {{-0.2, 0.2, -0.96}, {-0.2, -0.2, -0.96}};
   PaintReport report;
   for (auto _ : state) {
-    std::vector<float> painted = ApplyBrush(mesh, brightness, offsets, centerline, settings, &report);
+    std::vector<float> painted =
+        ApplyBrush(mesh, brightness, offsets, centerline, settings, &report);
     benchmark::DoNotOptimize(painted.data());
   }
   state.counters["verticesInD"] = report.verticesInD;

@@ -179,7 +179,8 @@ std::string DescribeType(const std::string& typeName, bool isArray) {
 }
 
 // Checks a raw value against its declared type and moves it into `out`.
-bool ConvertRaw(RawValue&& raw, const std::string& typeName, bool isArray, Value& out) {
+// Moves the contents out only on success, so that a refused `raw` can still be described.
+bool ConvertRaw(RawValue& raw, const std::string& typeName, bool isArray, Value& out) {
   if (raw.top == RawValue::Top::Blocked) {
     out = Value::Blocked();
     return true;
@@ -237,6 +238,14 @@ std::string InferTypeName(const RawValue& raw) {
   }
   return "double";
 }
+
+// Text for messages, assembled only when a message is actually produced.
+struct Context {
+  const char* prefix = "";
+  std::string_view name;
+  const char* suffix = "";
+  std::string str() const { return prefix + std::string(name) + suffix; }
+};
 
 class UsdaParser {
  public:
@@ -307,11 +316,11 @@ class UsdaParser {
     while (!s_.AtEnd() && s_.Peek() != '\n') s_.Advance();
   }
 
-  void Expect(char c, const std::string& context) {
+  void Expect(char c, const Context& context) {
     s_.Skip();
     if (!s_.TryConsume(c))
-      s_.Fail(s_.pos(),
-              std::string("expected '") + c + "' " + context + ", found " + s_.Describe(s_.pos()));
+      s_.Fail(s_.pos(), std::string("expected '") + c + "' " + context.str() + ", found " +
+                            s_.Describe(s_.pos()));
   }
 
   // ---- values ----------------------------------------------------------------------------
@@ -462,7 +471,7 @@ class UsdaParser {
 
   // A value of a declared type; a mismatch is a warning and yields false.
   bool ParseTypedValue(const std::string& typeName, bool isArray, Value& out, const char* at,
-                       const std::string& what) {
+                       const Context& what) {
     if (typeName == "dictionary" && !isArray) {
       s_.Skip();
       if (s_.Peek() == '{') {
@@ -471,10 +480,10 @@ class UsdaParser {
       }
     }
     RawValue raw = ParseRaw();
-    const std::string found = raw.Describe();
-    if (ConvertRaw(std::move(raw), typeName, isArray, out)) return true;
-    diag_.Warning(s_.Where(at, primPath_), what + ": expected " + DescribeType(typeName, isArray) +
-                                               ", found " + found + "; the value is dropped");
+    if (ConvertRaw(raw, typeName, isArray, out)) return true;
+    diag_.Warning(s_.Where(at, primPath_), what.str() + ": expected " +
+                                               DescribeType(typeName, isArray) + ", found " +
+                                               raw.Describe() + "; the value is dropped");
     return false;
   }
 
@@ -497,12 +506,12 @@ class UsdaParser {
       std::string type = known;
       const bool isArray = type.size() > 2 && type.compare(type.size() - 2, 2, "[]") == 0;
       if (isArray) type.resize(type.size() - 2);
-      return ParseTypedValue(type, isArray, out, at, "metadata '" + std::string(key) + "'");
+      return ParseTypedValue(type, isArray, out, at, {"metadata '", key, "'"});
     }
     RawValue raw = ParseRaw();
     const bool isArray = raw.top == RawValue::Top::Array;
     const std::string type = InferTypeName(raw);
-    if (ConvertRaw(std::move(raw), type, isArray, out)) return true;
+    if (ConvertRaw(raw, type, isArray, out)) return true;
     diag_.Warning(s_.Where(at, primPath_),
                   "metadata '" + std::string(key) + "' has a value of mixed types; dropped");
     return false;
@@ -542,7 +551,7 @@ class UsdaParser {
       else
         s_.Fail(s_.pos(), "expected a dictionary key after type '" + type + "', found " +
                               s_.Describe(s_.pos()));
-      Expect('=', "after dictionary key '" + key + "'");
+      Expect('=', {"after dictionary key '", key, "'"});
       s_.Skip();
       Value v;
       if (type == "dictionary" && !isArray) {
@@ -550,14 +559,14 @@ class UsdaParser {
           s_.Fail(s_.pos(),
                   "expected '{' to open dictionary '" + key + "', found " + s_.Describe(s_.pos()));
         dict[key] = Value::Dict(ParseDictionary());
-      } else if (ParseTypedValue(type, isArray, v, at, "dictionary entry '" + key + "'")) {
+      } else if (ParseTypedValue(type, isArray, v, at, {"dictionary entry '", key, "'"})) {
         dict[key] = std::move(v);
       }
     }
     return dict;
   }
 
-  std::vector<std::string> ParseTextList(bool& none, bool paths, const std::string& what) {
+  std::vector<std::string> ParseTextList(bool& none, bool paths, const Context& what) {
     s_.Skip();
     const char* at = s_.pos();
     RawValue raw = ParseRaw();
@@ -567,7 +576,7 @@ class UsdaParser {
                           : ((raw.sawText || raw.sawIdentifier) && !raw.sawPath && !raw.sawAsset);
     if ((!ok && !raw.texts.empty()) || raw.sawNumber || raw.top == RawValue::Top::Tuple)
       s_.Fail(at, "expected " + std::string(paths ? "a path '</...>'" : "a string") +
-                      " or a list of them for " + what);
+                      " or a list of them for " + what.str());
     return std::move(raw.texts);
   }
 
@@ -587,7 +596,7 @@ class UsdaParser {
       if (!UsdaScanner::IsIdentStart(s_.Peek()))
         s_.Fail(at, "expected 'offset', 'scale' or ')' , found " + s_.Describe(at));
       const std::string key(s_.ReadIdentifier(false));
-      Expect('=', "after '" + key + "'");
+      Expect('=', {"after '", key, "'"});
       s_.Skip();
       if (key == "offset" || key == "scale") {
         if (!s_.AtNumberStart() && s_.PeekIdentifier() != "inf" && s_.PeekIdentifier() != "nan")
@@ -603,7 +612,7 @@ class UsdaParser {
     }
   }
 
-  Reference ParseReferenceItem(bool allowPrimPath, const std::string& what) {
+  Reference ParseReferenceItem(bool allowPrimPath, const Context& what) {
     Reference ref;
     const char* at = s_.pos();
     if (s_.Peek() == '@') {
@@ -614,7 +623,7 @@ class UsdaParser {
     } else {
       s_.Fail(at, "expected " +
                       std::string(allowPrimPath ? "'@asset@' or '</path>'" : "'@asset@'") + " in " +
-                      what + ", found " + s_.Describe(at));
+                      what.str() + ", found " + s_.Describe(at));
     }
     const char* afterItem = s_.pos();
     s_.Skip();
@@ -625,7 +634,7 @@ class UsdaParser {
     return ref;
   }
 
-  std::vector<Reference> ParseReferenceList(bool allowPrimPath, const std::string& what) {
+  std::vector<Reference> ParseReferenceList(bool allowPrimPath, const Context& what) {
     s_.Skip();
     std::vector<Reference> out;
     if (s_.PeekIdentifier() == "None") {
@@ -642,14 +651,14 @@ class UsdaParser {
       s_.Skip();
       if (s_.TryConsume(']')) break;
       if (s_.AtEnd())
-        s_.Fail(s_.pos(), "expected ']' to close the list of " + what + " opened at line " +
+        s_.Fail(s_.pos(), "expected ']' to close the list of " + what.str() + " opened at line " +
                               std::to_string(s_.Line(open)) + ", found end of file");
       out.push_back(ParseReferenceItem(allowPrimPath, what));
       s_.Skip();
       if (s_.TryConsume(',')) continue;
       if (s_.TryConsume(']')) break;
-      s_.Fail(s_.pos(),
-              "expected ',' or ']' in the list of " + what + ", found " + s_.Describe(s_.pos()));
+      s_.Fail(s_.pos(), "expected ',' or ']' in the list of " + what.str() + ", found " +
+                            s_.Describe(s_.pos()));
     }
     return out;
   }
@@ -657,7 +666,7 @@ class UsdaParser {
   // ---- metadata blocks -------------------------------------------------------------------
 
   template <class Entry>
-  void ParseMetadataBlock(const std::string& owner, Entry&& entry) {
+  void ParseMetadataBlock(const Context& owner, Entry&& entry) {
     const char* open = s_.pos();
     Nest nest(*this, open);
     s_.Advance();  // '('
@@ -666,16 +675,17 @@ class UsdaParser {
       if (s_.TryConsume(')')) break;
       if (s_.TryConsume(';')) continue;
       if (s_.AtEnd())
-        s_.Fail(s_.pos(), "expected ')' to close the metadata of " + owner + " opened at line " +
-                              std::to_string(s_.Line(open)) + ", found end of file");
+        s_.Fail(s_.pos(), "expected ')' to close the metadata of " + owner.str() +
+                              " opened at line " + std::to_string(s_.Line(open)) +
+                              ", found end of file");
       const char* at = s_.pos();
       if (s_.Peek() == '"' || s_.Peek() == '\'') {
         entry(ListOpKind::None, std::string("doc"), at, true);
         continue;
       }
       if (!UsdaScanner::IsIdentStart(s_.Peek()))
-        s_.Fail(at, "expected a metadata name or ')' in the metadata of " + owner + ", found " +
-                        s_.Describe(at));
+        s_.Fail(at, "expected a metadata name or ')' in the metadata of " + owner.str() +
+                        ", found " + s_.Describe(at));
       std::string key(s_.ReadIdentifier(true));
       ListOpKind op = ListOpFromWord(key);
       if (op != ListOpKind::None) {
@@ -685,7 +695,7 @@ class UsdaParser {
                   "expected a metadata name after '" + key + "', found " + s_.Describe(s_.pos()));
         key = std::string(s_.ReadIdentifier(true));
       }
-      Expect('=', "after metadata '" + key + "'");
+      Expect('=', {"after metadata '", key, "'"});
       entry(op, key, at, false);
     }
   }
@@ -704,11 +714,11 @@ class UsdaParser {
   }
 
   void ParseLayerMetadata(Layer& layer) {
-    ParseMetadataBlock("the layer",
+    ParseMetadataBlock({"the layer", {}, ""},
                        [&](ListOpKind op, const std::string& key, const char* at, bool bareString) {
                          if (bareString) return ParseDocString(layer.metadata);
                          if (key == "subLayers") {
-                           for (Reference& r : ParseReferenceList(false, "subLayers")) {
+                           for (Reference& r : ParseReferenceList(false, {"subLayers", {}, ""})) {
                              layer.subLayers.push_back(r.assetPath);
                              layer.subLayerOffsets.push_back(r);
                            }
@@ -718,19 +728,19 @@ class UsdaParser {
                        });
   }
 
-  void ParsePrimMetadata(PrimSpec& prim, const std::string& owner) {
+  void ParsePrimMetadata(PrimSpec& prim, const Context& owner) {
     ParseMetadataBlock(owner, [&](ListOpKind op, const std::string& key, const char* at,
                                   bool bareString) {
       if (bareString) return ParseDocString(prim.metadata);
       bool none = false;
       if (key == "references" || key == "payload") {
-        std::vector<Reference> refs = ParseReferenceList(true, key);
+        std::vector<Reference> refs = ParseReferenceList(true, {"", key});
         AssignListOp(key == "references" ? prim.references : prim.payloads, op, std::move(refs));
       } else if (key == "inherits" || key == "specializes") {
-        std::vector<std::string> paths = ParseTextList(none, true, key);
+        std::vector<std::string> paths = ParseTextList(none, true, {"", key});
         AssignListOp(key == "inherits" ? prim.inherits : prim.specializes, op, std::move(paths));
       } else if (key == "apiSchemas" || key == "variantSets") {
-        std::vector<std::string> names = ParseTextList(none, false, key);
+        std::vector<std::string> names = ParseTextList(none, false, {"", key});
         AssignListOp(key == "apiSchemas" ? prim.apiSchemas : prim.variantSetNames, op,
                      std::move(names));
       } else if (key == "variants") {
@@ -752,7 +762,7 @@ class UsdaParser {
   }
 
   void ParsePropertyMetadata(PropertySpec& prop) {
-    ParseMetadataBlock("property '" + prop.name + "'",
+    ParseMetadataBlock({"property '", prop.name, "'"},
                        [&](ListOpKind op, const std::string& key, const char* at, bool bareString) {
                          if (bareString) return ParseDocString(prop.metadata);
                          StoreMetadata(prop.metadata, op, key, at);
@@ -812,17 +822,17 @@ class UsdaParser {
     primPath_ = path;
     s_.SetFailPrim(path);
     s_.Skip();
-    if (s_.Peek() == '(') ParsePrimMetadata(*prim, "prim '" + name + "'");
+    if (s_.Peek() == '(') ParsePrimMetadata(*prim, {"prim '", name, "'"});
     s_.Skip();
     if (s_.Peek() != '{')
       s_.Fail(s_.pos(), "expected '{' to open the body of prim '" + name + "', found " +
                             s_.Describe(s_.pos()));
-    ParsePrimBody(*prim, path, "prim '" + name + "'", keywordAt);
+    ParsePrimBody(*prim, path, {"prim '", name, "'"}, keywordAt);
     primPath_ = savedPath;
     s_.SetFailPrim(savedPath);
   }
 
-  void ParsePrimBody(PrimSpec& prim, const std::string& path, const std::string& owner,
+  void ParsePrimBody(PrimSpec& prim, const std::string& path, const Context& owner,
                      const char* openedAt) {
     const char* brace = s_.pos();
     Nest nest(*this, brace);
@@ -830,13 +840,13 @@ class UsdaParser {
     for (;;) {
       s_.Skip();
       if (s_.AtEnd())
-        s_.Fail(s_.pos(), "expected '}' to close " + owner + " opened at line " +
+        s_.Fail(s_.pos(), "expected '}' to close " + owner.str() + " opened at line " +
                               std::to_string(s_.Line(openedAt)) + ", found end of file");
       if (s_.TryConsume('}')) return;
       if (s_.TryConsume(';')) continue;
       const char* at = s_.pos();
       if (!UsdaScanner::IsIdentStart(s_.Peek()))
-        s_.Fail(at, "expected a property, a child prim or '}' in " + owner + ", found " +
+        s_.Fail(at, "expected a property, a child prim or '}' in " + owner.str() + ", found " +
                         s_.Describe(at));
       const std::string_view word = s_.PeekIdentifier();
       if (word == "def" || word == "over" || word == "class") {
@@ -874,9 +884,9 @@ class UsdaParser {
       if (word != "rootPrims")
         s_.Fail(s_.pos(), "expected 'rootPrims' after 'reorder' at the top level");
     }
-    Expect('=', "after 'reorder " + what + "'");
+    Expect('=', {"after 'reorder ", what, "'"});
     bool none = false;
-    std::vector<std::string> names = ParseTextList(none, false, "reorder " + what);
+    std::vector<std::string> names = ParseTextList(none, false, {"reorder ", what});
     prim.metadata["reorder " + what] = Value::Texts("token", std::move(names), true);
   }
 
@@ -888,8 +898,8 @@ class UsdaParser {
               "found " +
                   s_.Describe(s_.pos()));
     const std::string setName = s_.ReadString();
-    Expect('=', "after variantSet \"" + setName + "\"");
-    Expect('{', "to open variantSet \"" + setName + "\"");
+    Expect('=', {"after variantSet \"", setName, "\""});
+    Expect('{', {"to open variantSet \"", setName, "\""});
     Nest nest(*this, keywordAt);
     auto& variants = prim.variantSets[setName];
     for (;;) {
@@ -915,11 +925,11 @@ class UsdaParser {
       primPath_ = variantPath;
       s_.Skip();
       const std::string owner = "variant '" + variantName + "' of variantSet '" + setName + "'";
-      if (s_.Peek() == '(') ParsePrimMetadata(*spec, owner);
+      if (s_.Peek() == '(') ParsePrimMetadata(*spec, {"", owner});
       s_.Skip();
       if (s_.Peek() != '{')
         s_.Fail(s_.pos(), "expected '{' to open " + owner + ", found " + s_.Describe(s_.pos()));
-      ParsePrimBody(*spec, variantPath, owner, at);
+      ParsePrimBody(*spec, variantPath, {"", owner}, at);
       primPath_ = savedPath;
       s_.SetFailPrim(path);
     }
@@ -1021,24 +1031,24 @@ class UsdaParser {
     PropertySpec& prop = FindOrAddProperty(prim, name, at, false, typeName + (isArray ? "[]" : ""));
     prop.custom = prop.custom || custom;
     if (variability == Variability::Uniform) prop.variability = variability;
-    const std::string what = "attribute '" + name + "'";
+    const Context what{"attribute '", name, "'"};
     const char* statementEnd = s_.pos();
     s_.Skip();
     bool hadValue = false;
     if (suffix == "connect") {
-      Expect('=', "after '" + name + ".connect'");
+      Expect('=', {"after '", name, ".connect'"});
       bool none = false;
-      std::vector<std::string> paths = ParseTextList(none, true, name + ".connect");
+      std::vector<std::string> paths = ParseTextList(none, true, {"", name, ".connect"});
       AssignListOp(prop.connections, op, std::move(paths));
       hadValue = true;
     } else if (suffix == "timeSamples") {
-      Expect('=', "after '" + name + ".timeSamples'");
+      Expect('=', {"after '", name, ".timeSamples'"});
       ParseTimeSamples(prop, typeName, isArray, what);
       hadValue = true;
     } else if (suffix == "spline") {
-      Expect('=', "after '" + name + ".spline'");
+      Expect('=', {"after '", name, ".spline'"});
       SkipBracedBlock();
-      diag_.Warning(s_.Where(at, primPath_), what +
+      diag_.Warning(s_.Where(at, primPath_), what.str() +
                                                  ": splines are not supported; the spline is "
                                                  "ignored");
       hadValue = true;
@@ -1079,7 +1089,7 @@ class UsdaParser {
     bool hadValue = false;
     if (s_.TryConsume('=')) {
       bool none = false;
-      std::vector<std::string> targets = ParseTextList(none, true, "relationship '" + name + "'");
+      std::vector<std::string> targets = ParseTextList(none, true, {"relationship '", name, "'"});
       AssignListOp(prop.targets, op, std::move(targets));
       hadValue = true;
       statementEnd = s_.pos();
@@ -1094,7 +1104,7 @@ class UsdaParser {
   }
 
   void ParseTimeSamples(PropertySpec& prop, const std::string& typeName, bool isArray,
-                        const std::string& what) {
+                        const Context& what) {
     s_.Skip();
     const char* open = s_.pos();
     if (!s_.TryConsume('{'))
@@ -1114,10 +1124,9 @@ class UsdaParser {
                         "', found " + s_.Describe(at));
       const double time = s_.ReadNumber();
       if (std::isnan(time)) s_.Fail(at, "a time code cannot be nan");
-      Expect(':', "after time code in the time samples of '" + prop.name + "'");
+      Expect(':', {"after time code in the time samples of '", prop.name, "'"});
       Value v;
-      if (ParseTypedValue(typeName, isArray, v, at, what + " at time " + s_.Describe(at)))
-        prop.timeSamples[time] = std::move(v);
+      if (ParseTypedValue(typeName, isArray, v, at, what)) prop.timeSamples[time] = std::move(v);
       s_.Skip();
       if (s_.TryConsume(',')) continue;
       if (s_.TryConsume('}')) break;

@@ -41,16 +41,19 @@ void Evaluate(const Channel& ch, double t, std::vector<double>* out) {
   };
   out->assign(w, 0.0);
   const size_t keys = ch.times.size();
-  if (t <= ch.times.front() || keys == 1) {
+  const float tf = float(t);  // compare as the keys are stored, so t < back() holds below
+  if (tf <= ch.times.front() || keys == 1) {
     for (size_t c = 0; c < w; ++c) (*out)[c] = value(0, c);
     return;
   }
-  if (t >= ch.times.back()) {
+  if (tf >= ch.times.back()) {
     for (size_t c = 0; c < w; ++c) (*out)[c] = value(keys - 1, c);
     return;
   }
-  const size_t k =
-      size_t(std::upper_bound(ch.times.begin(), ch.times.end(), float(t)) - ch.times.begin()) - 1;
+  // Clamped: unsorted (invalid) key times must still index inside the keys.
+  const size_t found =
+      size_t(std::upper_bound(ch.times.begin(), ch.times.end(), tf) - ch.times.begin());
+  const size_t k = std::min(std::max(found, size_t(1)), keys - 1) - 1;
   const double t0 = ch.times[k], t1 = ch.times[k + 1];
   const double dt = t1 - t0;
   const double u = dt > 0 ? (t - t0) / dt : 0.0;

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <random>
 
 #include "tests/gltf/gltf_test_util.h"
 
@@ -215,6 +217,38 @@ TEST_F(GltfBadInput, StripsAndFansBecomeTriangles) {
     EXPECT_EQ(Prop(mesh, "faceVertexIndices")->defaultValue->AsIntArray(), expected);
     EXPECT_EQ(Prop(mesh, "faceVertexCounts")->defaultValue->AsIntArray(), (std::vector<int>{3, 3}));
   }
+}
+
+TEST_F(GltfBadInput, MutatedNumbersNeverCrash) {
+  // Cubes.glb with digits of its JSON chunk replaced: the JSON stays valid but indices, counts,
+  // offsets and strides point anywhere. Every variant either loads or gives errors.
+  std::ifstream in(SamplePath("Cubes_KHR_lights_punctual/Cubes.glb"), std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  uint32_t jsonLength = 0;
+  std::memcpy(&jsonLength, original.data() + 12, 4);
+  std::vector<size_t> digits;
+  for (size_t i = 20; i < 20 + jsonLength && i < original.size(); ++i)
+    if (original[i] >= '0' && original[i] <= '9') digits.push_back(i);
+  ASSERT_GT(digits.size(), 100u);
+  std::mt19937 random(7);
+  int loaded = 0, refused = 0;
+  for (int variant = 0; variant < 150; ++variant) {
+    std::string bytes = original;
+    for (int k = 0; k < 3; ++k) bytes[digits[random() % digits.size()]] = char('0' + random() % 10);
+    const std::string path = (dir_ / "mutated.glb").string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    Diagnostics diag;
+    std::shared_ptr<Layer> layer = ReadGltfLayer(path, diag);
+    if (layer) {
+      ++loaded;
+    } else {
+      ++refused;
+      EXPECT_TRUE(diag.HasErrors()) << "variant " << variant;
+    }
+  }
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace

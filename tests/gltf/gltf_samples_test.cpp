@@ -2,6 +2,8 @@
 // transforms, animation as time samples, morphs/skins evaluated to points, cameras, lights,
 // materials and custom attributes.
 
+#include <tiny_gltf.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -203,6 +205,31 @@ TEST(GltfSamples, SimpleSkinRestPoseMatchesTheBindPose) {
     EXPECT_NEAR(p[i].x, float(i % 2) - 0.5f, 1e-6f) << i;
     EXPECT_NEAR(p[i].y, 0.5f * float(i / 2), 1e-6f) << i;
     EXPECT_NEAR(p[i].z, 0.0f, 1e-6f) << i;
+  }
+}
+
+TEST(GltfSamples, FoxRestPoseSkinningKeepsTheBindShape) {
+  // Fox's rest pose is its bind pose: skinning with the rest-pose joints must reproduce the
+  // POSITION bounds the file declares (accessor min/max, read here with tinygltf directly).
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, SamplePath("Fox/Fox.glb"))) << err;
+  const tinygltf::Accessor& position =
+      model.accessors.at(size_t(model.meshes[0].primitives[0].attributes.at("POSITION")));
+  GltfReadOptions still;
+  still.sampleAnimation = false;
+  std::shared_ptr<Layer> layer = LoadClean("Fox/Fox.glb", nullptr, still);
+  ASSERT_TRUE(layer);
+  const std::vector<glm::vec3> p =
+      Prop(PrimsOfType(*layer, "Mesh").at(0).second, "points")->defaultValue->AsVec3Array();
+  ASSERT_EQ(p.size(), position.count);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& v : p) lo = glm::min(lo, v), hi = glm::max(hi, v);
+  const double diagonal = glm::length(hi - lo);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(lo[c], position.minValues[size_t(c)], 0.01 * diagonal) << c;
+    EXPECT_NEAR(hi[c], position.maxValues[size_t(c)], 0.01 * diagonal) << c;
   }
 }
 

@@ -14,8 +14,8 @@ import math
 
 import shapes
 from usdatext import (Path, Prim, TimeSamples, Token, aim_angles, camera,
-                      connect_surface, layer_text, render_settings, toon_material,
-                      write_layer)
+                      connect_surface, layer_text, render_settings, srgb,
+                      toon_material, write_layer)
 
 CAGE_N = 14            # quads per cube side: 6 * 14 * 14 = 1176 faces, 1178 vertices
 START, END = 1, 48
@@ -267,7 +267,7 @@ def eye_cage(side):
 def key_light_position(frame):
     """The key light sweeps from the creature's left to its right, high and in front."""
     t = (frame - START) / (END - START)
-    azimuth = math.radians(-55.0 + 110.0 * t)
+    azimuth = math.radians(-35.0 + 110.0 * t)
     elevation = math.radians(35.0 - 10.0 * math.sin(math.pi * t))
     radius = 6.0
     return (radius * math.cos(elevation) * math.sin(azimuth), radius * math.sin(elevation),
@@ -405,7 +405,7 @@ def build_lights():
     key = lights.child(Prim("SphereLight", "Key"))
     key.comment("Warm key light sweeping left to right over frames 1-48 (a point light).")
     key.attr("float", "inputs:intensity", 1.0)
-    key.attr("color3f", "inputs:color", (1.0, 0.96, 0.88))
+    key.attr("color3f", "inputs:color", srgb(1.0, 0.96, 0.88), digits=4)
     key.attr("float", "inputs:radius", 0.3)
     key.attr("double3", "xformOp:translate",
              samples=TimeSamples({f: key_light_position(f) for f in LIGHT_FRAMES}), digits=4)
@@ -417,7 +417,7 @@ def build_lights():
                     tuple(round(c, 3) for c in RIM_DIRECTION),))
     yaw, pitch = aim_angles(RIM_DIRECTION)
     rim.attr("float", "inputs:intensity", 0.85)
-    rim.attr("color3f", "inputs:color", (0.70, 0.82, 1.0))
+    rim.attr("color3f", "inputs:color", srgb(0.70, 0.82, 1.0), digits=4)
     rim.attr("float", "inputs:angle", 1.0)
     rim.attr("float", "xformOp:rotateY", yaw, digits=4)
     rim.attr("float", "xformOp:rotateX", pitch, digits=4)

@@ -36,7 +36,7 @@ def light_angle(frame):
     return THETA_AT_START + DEGREES_PER_FRAME * (frame - START)
 
 
-DARK = (0.1, 0.1, 0.1)
+DARK = (0.1, 0.1, 0.1)   # linear, written as is
 LIGHT = (0.9, 0.9, 0.9)
 
 
@@ -49,6 +49,7 @@ def build():
 
     looks = world.child(Prim("Scope", "Looks"))
     mat = toon_material("TwoTone", [DARK, LIGHT], [-1.0, 0.0], specular_model="none",
+                        display_colors=False,
                         doc="Tone 0 (dark) for L.N in [-1, 0), tone 1 (light) from L.N = 0 up.")
     looks.child(connect_surface(mat, "/World/Looks/TwoTone"))
 

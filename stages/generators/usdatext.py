@@ -25,6 +25,14 @@ class TimeSamples(dict):
     """Time code -> value; written as `.timeSamples = { t: v, ... }`."""
 
 
+def srgb(r, g, b):
+    """Linear color3f (what USD stores) for a color picked on screen (sRGB-encoded), so a
+    palette chosen by eye shows as chosen in the renderer's sRGB PNGs."""
+    def decode(c):
+        return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+    return (decode(r), decode(g), decode(b))
+
+
 def fmt_number(v, digits=5):
     """Shortest readable text for a number: integers stay integers, floats keep `digits`
     decimals with trailing zeros dropped (and no negative zero)."""
@@ -256,8 +264,12 @@ def render_settings(camera_path, resolution=(1280, 720), subdivision_level=2, ex
 
 def toon_material(name, diffuse_colors, diffuse_positions, specular_colors=None,
                   specular_positions=None, interpolation="constant", specular_model="blinn",
-                  extra=None, doc=None):
-    """A Material with one `StylizedToon` surface shader named `Toon`."""
+                  extra=None, doc=None, display_colors=True):
+    """A Material with one `StylizedToon` surface shader named `Toon`. Ramp colors are given
+    as picked on screen (sRGB) and written linear, unless `display_colors` is False."""
+    if display_colors:
+        diffuse_colors = [srgb(*c) for c in diffuse_colors]
+        specular_colors = [srgb(*c) for c in specular_colors or []]
     mat = Prim("Material", name)
     if doc:
         mat.comment(doc)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "shading/light_poses.h"
+
 namespace hds {
 
 namespace {
@@ -169,7 +171,8 @@ void MeshPrim::RefinePrimvarInto(const Primvar& pv, DrawAttribute a) {
   const std::vector<float> flat = pv.FlattenedFloats();
   const int stride = pv.TupleSize() * pv.elementSize;
   std::vector<float> values;
-  if (pv.interpolation == Interpolation::FaceVarying || pv.interpolation == Interpolation::Uniform) {
+  if (pv.interpolation == Interpolation::FaceVarying ||
+      pv.interpolation == Interpolation::Uniform) {
     // Indexed face-varying data is refined as its value table (the indices went to the
     // refiner); everything else as flattened values.
     const bool valueTable = pv.interpolation == Interpolation::FaceVarying && !pv.indices.empty();
@@ -210,9 +213,40 @@ void MeshPrim::RefinePrimvarInto(const Primvar& pv, DrawAttribute a) {
   refiner_.GatherVertexToDraw(refined, width, &out);
 }
 
+// The authored diffuse offset plus the light-driven poses blended for the current light
+// direction (Eq. 4.9), per coarse vertex. Nullopt when the mesh has no poses.
+std::optional<Primvar> MeshPrim::BlendOffsetPoses(SceneDelegate& delegate,
+                                                  const std::optional<Primvar>& authored) {
+  const SceneDelegate::OffsetPoses poses = delegate.GetOffsetPoses(path_);
+  if (poses.primvarNames.empty()) return std::nullopt;
+  const std::optional<glm::dvec3> light =
+      delegate.GetLightDirectionInObjectSpace(poses.lightPath, path_);
+  if (!light) return std::nullopt;
+  std::vector<std::vector<float>> offsets;
+  for (const std::string& name : poses.primvarNames) {
+    std::optional<Primvar> pv = delegate.GetPrimvar(path_, name);
+    offsets.push_back(pv ? pv->FlattenedFloats() : std::vector<float>());
+  }
+  const LightPoseBlend blend(poses.lightDirections);
+  std::vector<float> values = LightPoseBlend::Blend(blend.Weights(*light), offsets);
+  values.resize(size_t(refiner_.CoarseVertexCount()), 0.0f);
+  if (authored && authored->interpolation == Interpolation::Vertex) {
+    const std::vector<float> base = authored->FlattenedFloats();
+    for (size_t i = 0; i < values.size() && i < base.size(); ++i) values[i] += base[i];
+  }
+  Primvar result;
+  result.name = AttributeName(DrawAttribute::DiffuseOffset);
+  result.typeName = "float[]";
+  result.interpolation = Interpolation::Vertex;
+  result.value = Value::Numbers("float", std::vector<double>(values.begin(), values.end()), true);
+  return result;
+}
+
 void MeshPrim::SyncPrimvars(SceneDelegate& delegate) {
   for (DrawAttribute a : kPrimvarAttributes) {
     std::optional<Primvar> pv = delegate.GetPrimvar(path_, AttributeName(a));
+    if (a == DrawAttribute::DiffuseOffset)
+      if (std::optional<Primvar> blended = BlendOffsetPoses(delegate, pv)) pv = blended;
     if (pv) {
       RefinePrimvarInto(*pv, a);
     } else if (!draw_.attributes[int(a)].empty()) {

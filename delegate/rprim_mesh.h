@@ -44,6 +44,8 @@ class MeshPrim {
   void SyncPoints(SceneDelegate& delegate);
   void SyncPrimvars(SceneDelegate& delegate);
   void SyncMaterials(SceneDelegate& delegate);
+  std::optional<Primvar> BlendOffsetPoses(SceneDelegate& delegate,
+                                          const std::optional<Primvar>& authored);
   // One primvar into draw attribute `a`, through the refiner path its interpolation needs.
   void RefinePrimvarInto(const Primvar& pv, DrawAttribute a);
   int ChannelFor(const std::string& primvarName) const;

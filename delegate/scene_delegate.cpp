@@ -9,14 +9,12 @@ namespace hds {
 
 namespace {
 
-bool IsDrawnGprim(const Prim& prim) {
-  return prim.IsA("Mesh") || IsImplicitShape(prim);
-}
+bool IsDrawnGprim(const Prim& prim) { return prim.IsA("Mesh") || IsImplicitShape(prim); }
 
 // Prim types a renderer meets in real files that this one does not draw.
 bool IsUndrawnGeometry(const Prim& prim) {
-  static const char* kTypes[] = {"Points", "BasisCurves", "NurbsCurves", "NurbsPatch",
-                                 "Volume", "HermiteCurves", "TetMesh", "PointInstancer"};
+  static const char* kTypes[] = {"Points", "BasisCurves",   "NurbsCurves", "NurbsPatch",
+                                 "Volume", "HermiteCurves", "TetMesh",     "PointInstancer"};
   for (const char* t : kTypes)
     if (prim.typeName() == t) return true;
   return false;
@@ -59,8 +57,9 @@ std::vector<PrimEntry> SceneDelegate::Populate() {
       entries.push_back({prim->path(), PrimKind::Camera});
     } else if (IsLight(*prim)) {
       if (ReadLight(*prim, time_).type == LightType::Unsupported) {
-        diag_.Warning(prim->where(), "light type '" + prim->typeName() +
-                                         "' is not supported (DistantLight, SphereLight are); skipped");
+        diag_.Warning(prim->where(),
+                      "light type '" + prim->typeName() +
+                          "' is not supported (DistantLight, SphereLight are); skipped");
         continue;
       }
       entries.push_back({prim->path(), PrimKind::Light});
@@ -92,6 +91,14 @@ DirtyBits SceneDelegate::TimeVaryingBits(const std::string& path) const {
       for (const std::string& name : PrimvarNames(*prim)) {
         std::optional<Primvar> pv = ReadPrimvar(*prim, name, 0.0);
         if (pv && pv->timeVarying) bits |= Dirty::Primvar;
+      }
+      // Light-driven poses are re-blended whenever their light or the mesh moves.
+      if (const Relationship* rel = prim->GetRelationship("stylized:poseLight")) {
+        for (const std::string& target : rel->targets) {
+          const Prim* light = Find(target);
+          if ((light && IsLightTimeVarying(*light)) || IsTransformTimeVarying(*prim))
+            bits |= Dirty::Primvar;
+        }
       }
     } else if (AnyAttributeVaries(*prim, {"radius", "size", "height", "axis"})) {
       bits |= Dirty::Points;
@@ -178,6 +185,46 @@ int SceneDelegate::GetRefineLevel(const std::string& path) {
   const Attribute* a = prim->GetAttribute("stylized:refineLevel");
   if (!a || a->isFallback) return -1;
   return a->Get(time_).AsInt(-1);
+}
+
+SceneDelegate::OffsetPoses SceneDelegate::GetOffsetPoses(const std::string& meshPath) {
+  OffsetPoses poses;
+  const Prim* prim = Find(meshPath);
+  if (!prim) return poses;
+  const std::string prefix = "stylized:diffuseOffset:pose:";
+  for (const std::string& name : PrimvarNames(*prim)) {
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pose = name.substr(prefix.size());
+    const Attribute* dir = prim->GetAttribute("stylized:pose:" + pose + ":lightDirection");
+    if (!dir || !dir->Get(time_).HasValue()) {
+      diag_.Warning(prim->where(), "offset pose '" + pose + "' has no stylized:pose:" + pose +
+                                       ":lightDirection; the pose is ignored");
+      continue;
+    }
+    poses.primvarNames.push_back(name);
+    poses.lightDirections.push_back(dir->Get(time_).AsVec3());
+  }
+  if (const Relationship* rel = prim->GetRelationship("stylized:poseLight"))
+    if (!rel->targets.empty()) poses.lightPath = rel->targets.front();
+  if (!poses.primvarNames.empty() && poses.lightPath.empty()) {
+    diag_.Warning(prim->where(),
+                  "offset poses without rel stylized:poseLight; the poses are ignored");
+    poses.primvarNames.clear();
+  }
+  return poses;
+}
+
+std::optional<glm::dvec3> SceneDelegate::GetLightDirectionInObjectSpace(
+    const std::string& lightPath, const std::string& meshPath) {
+  const Prim* light = Find(lightPath);
+  const Prim* mesh = Find(meshPath);
+  if (!light || !mesh || !IsLight(*light)) return std::nullopt;
+  const LightData data = ReadLight(*light, time_);
+  const glm::dmat4 toObject = glm::inverse(ComputeWorldTransform(*mesh, time_));
+  if (data.type == LightType::Distant)  // toward the light: against its direction of travel
+    return glm::normalize(glm::dvec3(toObject * glm::dvec4(-data.Direction(), 0.0)));
+  const glm::dvec3 p = glm::dvec3(toObject * glm::dvec4(data.Position(), 1.0));
+  return glm::length(p) > 0 ? std::optional<glm::dvec3>(glm::normalize(p)) : std::nullopt;
 }
 
 CameraData SceneDelegate::GetCamera(const std::string& path) {

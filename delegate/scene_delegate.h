@@ -58,6 +58,18 @@ class SceneDelegate {
   // stylized:refineLevel on the mesh, else -1 (use the render settings' level).
   int GetRefineLevel(const std::string& path);
 
+  // Light-driven offset poses of a mesh (STAGE-SCHEMA: primvars:stylized:diffuseOffset:pose:NAME
+  // with stylized:pose:NAME:lightDirection and rel stylized:poseLight). Empty names: none.
+  struct OffsetPoses {
+    std::vector<std::string> primvarNames;  // "stylized:diffuseOffset:pose:NAME"
+    std::vector<glm::dvec3> lightDirections;  // object space, as painted
+    std::string lightPath;
+  };
+  OffsetPoses GetOffsetPoses(const std::string& meshPath);
+  // Direction toward `lightPath` from `meshPath`'s origin, in the mesh's object space.
+  std::optional<glm::dvec3> GetLightDirectionInObjectSpace(const std::string& lightPath,
+                                                           const std::string& meshPath);
+
   CameraData GetCamera(const std::string& path);
   LightData GetLight(const std::string& path);
   std::optional<MaterialNetwork> GetMaterialResource(const std::string& path);

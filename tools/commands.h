@@ -5,5 +5,6 @@
 namespace hds {
 int RunRender(int argc, char** argv);   // tools/render_command.cpp
 int RunInspect(int argc, char** argv);  // tools/inspect_command.cpp
+int RunPaint(int argc, char** argv);    // tools/paint_command.cpp
 int RunBench(int argc, char** argv);    // tools/bench_command.cpp
 }  // namespace hds

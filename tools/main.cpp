@@ -13,6 +13,7 @@ const char* kUsage =
     "commands:\n"
     "  render STAGE -o OUT   render frames of a stage (EXR/PNG); --help for options\n"
     "  inspect STAGE         print the composed prim tree, materials, animation, warnings\n"
+    "  paint STAGE ...       apply lighting-offset brush strokes, write an offsets layer\n"
     "  bench [FLAGS]         run the benchmarks (Google Benchmark flags, e.g.\n"
     "                        --benchmark_filter=Render)\n";
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   try {
     if (!std::strcmp(command, "render")) return hds::RunRender(argc - 1, argv + 1);
     if (!std::strcmp(command, "inspect")) return hds::RunInspect(argc - 1, argv + 1);
+    if (!std::strcmp(command, "paint")) return hds::RunPaint(argc - 1, argv + 1);
     if (!std::strcmp(command, "bench")) return hds::RunBench(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     // Library code reports through Diagnostics; this only catches what must never happen

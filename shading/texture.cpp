@@ -31,6 +31,9 @@ std::vector<float> FlipRows(const std::vector<float>& in, int width, int height,
   return out;
 }
 
+// a + (b - a) t: exact where a == b (flat regions and 1 x 1 maps sample their texel exactly).
+glm::vec4 Lerp(glm::vec4 a, glm::vec4 b, float t) { return a + (b - a) * t; }
+
 bool IsLinearName(const std::string& colorSpace) {
   std::string s = colorSpace;
   std::transform(s.begin(), s.end(), s.begin(), ::tolower);
@@ -164,9 +167,9 @@ glm::vec4 Texture::SampleBilinear(int level, glm::vec2 st, TextureWrap wrap) con
   int y0 = static_cast<int>(y0f);
   int xa = WrapIndex(x0, l.width, wrap), xb = WrapIndex(x0 + 1, l.width, wrap);
   int ya = WrapIndex(y0, l.height, wrap), yb = WrapIndex(y0 + 1, l.height, wrap);
-  glm::vec4 bottom = glm::mix(Fetch(level, xa, ya), Fetch(level, xb, ya), fx);
-  glm::vec4 top = glm::mix(Fetch(level, xa, yb), Fetch(level, xb, yb), fx);
-  return glm::mix(bottom, top, fy);
+  glm::vec4 bottom = Lerp(Fetch(level, xa, ya), Fetch(level, xb, ya), fx);
+  glm::vec4 top = Lerp(Fetch(level, xa, yb), Fetch(level, xb, yb), fx);
+  return Lerp(bottom, top, fy);
 }
 
 glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, float lod) const {
@@ -185,7 +188,7 @@ glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, 
   float l = std::clamp(std::isfinite(lod) ? lod : 0.0f, 0.0f, static_cast<float>(levelCount() - 1));
   int l0 = static_cast<int>(std::floor(l));
   int l1 = std::min(l0 + 1, levelCount() - 1);
-  return glm::mix(SampleBilinear(l0, st, wrap), SampleBilinear(l1, st, wrap), l - l0);
+  return Lerp(SampleBilinear(l0, st, wrap), SampleBilinear(l1, st, wrap), l - l0);
 }
 
 bool WriteImage(const std::string& path, int width, int height, int channels,

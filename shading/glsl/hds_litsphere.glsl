@@ -83,13 +83,19 @@ HDS_FN vec3 hdsToLightSpace(vec3 v, LightSpaceFrame f) {
   return vec3(dot(v, f.x), dot(v, f.y), dot(v, f.z));
 }
 
-// (r, θ) of Eq. 6.3: r = arccos(N_lz) / π, θ = atan2(N_ly, N_lx). At N = ±L θ is undefined
-// (atan2(0, 0)); θ = 0 is used: at r = 0 every θ is the same point, at r = 1 (N = -L) the map's
-// rim at θ = 0 is taken.
+// Below this squared length of (N_lx, N_ly), N counts as parallel to ±L: θ is then undefined.
+const float HDS_POLE_LENGTH2 = 1.0e-12f;
+
+// (r, θ) of Eq. 6.3: r = arccos(N_lz) / π, θ = atan2(N_ly, N_lx). r is evaluated as
+// atan2(||(N_lx, N_ly)||, N_lz) / π, the same angle but accurate near 0 and π (arccos of a
+// rounded dot product near 1 is off by sqrt(2 ε)). At N = ±L θ is undefined (atan2(0, 0)): θ = 0
+// is used; at r = 0 every θ is the same point, at r = 1 (N = -L) the map's rim at θ = 0 is taken.
 HDS_FN vec2 hdsLitSpherePolar(vec3 nl) {
-  float r = safeAcos(nl.z) / HDS_PI;
-  float theta = (nl.x * nl.x + nl.y * nl.y > HDS_TINY_LENGTH2) ? atan(nl.y, nl.x) : 0.0f;
-  return vec2(r, theta);
+  float xy2 = nl.x * nl.x + nl.y * nl.y;
+  if (!(xy2 > HDS_POLE_LENGTH2)) {
+    return vec2(nl.z >= 0.0f ? 0.0f : 1.0f, 0.0f);
+  }
+  return vec2(atan(sqrt(xy2), nl.z) / HDS_PI, atan(nl.y, nl.x));
 }
 
 // (u, v) = (r cos θ, r sin θ) in [-1, 1]².

@@ -79,6 +79,37 @@ TEST_F(GltfBadInput, TheValidTriangleLoads) {
   EXPECT_EQ(PrimsOfType(*layer, "Mesh").size(), 1u);
 }
 
+TEST_F(GltfBadInput, SparseAccessorsSubstituteValues) {
+  // Sparse index 0 (the first uint16 of view 1) takes the value at byte 24 of view 0, (0, 1, 0);
+  // without a bufferView the base is zeros.
+  for (const char* base : {R"("bufferView": 0, )", ""}) {
+    SCOPED_TRACE(base);
+    Diagnostics diag;
+    std::shared_ptr<Layer> layer = ReadGltfLayer(
+        Triangle(std::string(R"([{)") + base + R"("componentType": 5126, "count": 3, "type": "VEC3",
+                  "sparse": {"count": 1, "indices": {"bufferView": 1, "componentType": 5123},
+                             "values": {"bufferView": 0, "byteOffset": 24}}}])"),
+        diag);
+    ASSERT_TRUE(layer) << DiagText(diag);
+    const std::vector<double> points =
+        Prop(PrimsOfType(*layer, "Mesh").at(0).second, "points")->defaultValue->numbers();
+    const std::vector<double> expected = *base ? std::vector<double>{0, 1, 0, 1, 0, 0, 0, 1, 0}
+                                               : std::vector<double>{0, 1, 0, 0, 0, 0, 0, 0, 0};
+    EXPECT_EQ(points, expected);
+  }
+}
+
+TEST_F(GltfBadInput, SparseIndexOutOfRange) {
+  // The sparse indices view holds 0, 1, 7: index 7 of a 3-element accessor.
+  const Diagnostic e = ExpectOneError(
+      Triangle(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+      "sparse": {"count": 3, "indices": {"bufferView": 1, "componentType": 5123},
+                 "values": {"bufferView": 0}}}])"));
+  EXPECT_EQ(
+      e.message,
+      "meshes[0].primitives[0].POSITION: accessor 0: sparse index 7 is out of range (count 3)");
+}
+
 TEST_F(GltfBadInput, MissingFile) {
   EXPECT_EQ(ExpectOneError((dir_ / "nothing.glb").string()).message,
             "cannot open glTF file: no such file");

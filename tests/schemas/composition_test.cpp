@@ -429,6 +429,23 @@ def "C" ( references = @sub/../leaf.usda@ ) {}
   EXPECT_EQ(stage->GetPrim("/C")->typeName(), "Sphere");
 }
 
+TEST(Composition, TextLayersAreRecognizedByTheirMagicNotTheExtension) {
+  ScratchDir dir;
+  dir.Write("geo.usd", "#usda 1.0\n(\n defaultPrim = \"G\"\n)\ndef Cube \"G\" {}\n");
+  dir.Write("binary.usd", std::string("PXR-USDC") + std::string(16, '\0'));
+  std::string root = dir.Write("root.usda", R"(#usda 1.0
+def "Text" ( references = @geo.usd@ ) {}
+def "Binary" ( references = @binary.usd@ ) {}
+)");
+  Diagnostics diag;
+  auto stage = Stage::Open(root, diag);
+  ASSERT_TRUE(stage);
+  EXPECT_EQ(stage->GetPrim("/Text")->typeName(), "Cube");
+  ASSERT_FALSE(diag.Errors().empty());
+  EXPECT_NE(test::ErrorsText(diag).find("binary USD"), std::string::npos) << test::ErrorsText(diag);
+  EXPECT_NE(test::ErrorsText(diag).find("references @binary.usd@"), std::string::npos);
+}
+
 TEST(Composition, TraverseSkipsClassesOversAndInactivePrims) {
   Diagnostics diag;
   auto stage = StageFromText(R"(#usda 1.0

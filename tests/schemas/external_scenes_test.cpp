@@ -225,7 +225,8 @@ TEST(ExternalScenes, MissingReferencedFileIsOneErrorNamingLayerLineAndArc) {
   for (const Diagnostic& e : diag.Errors())
     if (e.message.find("file_does_not_exist.usda") != std::string::npos) missing.push_back(e);
   ASSERT_EQ(missing.size(), 1u) << test::AllText(diag);
-  EXPECT_EQ(missing[0].where.file, ExternalUsda(path));
+  EXPECT_EQ(missing[0].where.file,
+            std::filesystem::path(ExternalUsda(path)).lexically_normal().string());
   EXPECT_EQ(missing[0].where.line, 28);
   EXPECT_EQ(missing[0].where.prim, "/World/Cube_invalid_file_reference");
   EXPECT_NE(

@@ -81,7 +81,7 @@ def build():
     key.attr("float", "xformOp:rotateX", pitch, digits=4)
     key.attr("uniform token[]", "xformOpOrder", [Token("xformOp:rotateY"), Token("xformOp:rotateX")])
 
-    world.child(camera("Camera", (1.2, 1.4, 7.0), (0.7, -0.1, 0.0), focal_length=50.0))
+    world.child(camera("Camera", (1.4, 1.9, 10.5), (0.75, -0.1, 0.0), focal_length=50.0))
     render = render_settings(
         Path("/World/Camera"), resolution=(960, 540), subdivision_level=2,
         extra=[("int", "stylized:edge:samples", 24),

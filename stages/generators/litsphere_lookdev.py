@@ -25,6 +25,7 @@ from usdatext import Asset, Path, Prim, TimeSamples, Token, camera, layer_text, 
 
 START, END = 1, 48
 SPACING = 3.6
+TURN = 25.0  # degrees each copy turns toward camera left
 LOOKS = "/Lookdev/Looks"
 
 STYLES = [
@@ -104,7 +105,9 @@ def creature_copy(style):
         geom = copy.child(Prim("", "Geom", spec="over"))
         geom.rel("material:binding", material)
     copy.attr("double3", "xformOp:translate", (style["x"], 0.0, 0.0))
-    copy.attr("uniform token[]", "xformOpOrder", [Token("xformOp:translate")])
+    copy.attr("float", "xformOp:rotateY", TURN)  # three-quarter view, so the muzzle shows
+    copy.attr("uniform token[]", "xformOpOrder", [Token("xformOp:translate"),
+                                                  Token("xformOp:rotateY")])
     return copy
 
 
@@ -125,7 +128,7 @@ def build():
     key.attr("float", "xformOp:rotateX", -30.0)
     key.attr("uniform token[]", "xformOpOrder", [Token("xformOp:rotateY"), Token("xformOp:rotateX")])
 
-    root.child(camera("Camera", (0.0, 0.7, 14.0), (0.0, 0.25, 0.0), focal_length=40.0))
+    root.child(camera("Camera", (0.0, 0.7, 12.5), (0.0, 0.25, 0.0), focal_length=40.0))
     render = render_settings(Path("/Lookdev/Camera"), resolution=(1600, 900), subdivision_level=2)
     return layer_text(
         [root, render],

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes stages/offsets_demo.usda: locally controllable shading (thesis chapter 4).
 
-Two Catmull-Clark spheres under one DistantLight that swings from the upper left (frame 1,
-rotateY -60) to the front left (frame 21, rotateY -20); the dark side is always to the right.
+Two Catmull-Clark spheres under one DistantLight from the upper left that swings a little
+toward the camera (rotateY -95 at frame 1, -65 at frame 21, pitch -25): the right half of
+each sphere is in shadow.
 
 - /World/Keyed: `primvars:stylized:diffuseOffset` (float[], vertex) key-framed, the way the
   paint brush stores its result: all zeros at frame 1, and at frame 11 a painted patch, a
@@ -28,10 +29,10 @@ from usdatext import Path, Prim, TimeSamples, Token, camera, connect_surface, la
 START, END = 1, 21
 PAINT_FRAME = 11
 CAGE_N = 8  # 6 * 8 * 8 = 384 faces, 386 vertices
-LIGHT_YAW = {START: -60.0, END: -20.0}  # rotateY of the light, degrees
+LIGHT_YAW = {START: -95.0, END: -65.0}  # rotateY of the light, degrees
 LIGHT_PITCH = -25.0                      # rotateX of the light (it shines down a little)
 
-PATCH_CENTER = shapes.normalize((0.85, -0.30, 0.45))  # on the dark side, facing the camera
+PATCH_CENTER = shapes.normalize((0.50, -0.25, 0.83))  # on the dark side, facing the camera
 PATCH_RADIUS = 0.6
 PATCH_AMOUNT = 0.8
 
@@ -85,8 +86,8 @@ def build():
     world.child(keyed)
 
     cage, posed = sphere_mesh("Posed", (1.15, 0.0, 0.0))
-    grazing = bump(cage.points, shapes.normalize((0.7, -0.35, 0.62)), 0.7, 0.7)
-    frontal = bump(cage.points, shapes.normalize((-0.35, -0.15, 0.92)), 0.4, -1.0)
+    grazing = bump(cage.points, shapes.normalize((0.55, -0.35, 0.75)), 0.7, 0.9)
+    frontal = bump(cage.points, shapes.normalize((-0.45, 0.10, 0.89)), 0.4, -1.0)
     posed.comment("Light-driven offset poses, blended by the direction of %s." % "/World/Key")
     for name, values, yaw in (("Grazing", grazing, LIGHT_YAW[START]),
                               ("Frontal", frontal, LIGHT_YAW[END])):

@@ -180,9 +180,12 @@ Vec3 Cross(Vec3 a, Vec3 b) {
 }
 float Length(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 
-using StencilPtr = std::unique_ptr<const Far::StencilTable>;
+// The Real<float> types directly: Far::StencilTableFactory::Create downcasts the base table
+// to Far::StencilTable, which UBSan reports as undefined behaviour.
+using Stencils = Far::StencilTableReal<float>;
+using StencilPtr = std::unique_ptr<const Stencils>;
 
-void ApplyStencils(const Far::StencilTable& table, const float* coarse, int width, float* refined) {
+void ApplyStencils(const Stencils& table, const float* coarse, int width, float* refined) {
   if (table.GetNumStencils() == 0) return;
   WithRows(coarse, refined, width, [&](auto src, auto dst) { table.UpdateValues(src, dst); });
 }
@@ -198,17 +201,18 @@ struct MeshRefiner::Impl {
   std::vector<StencilPtr> faceVaryingStencils;
   std::vector<int> coarseFVarValues;
   // Limit tangent masks of the finest vertices, recorded once so per-frame limit normals are
-  // weighted sums instead of Far's per-call mask computation. Compact: neighbour indices per
-  // vertex plus a small table of distinct (tangent1, tangent2) weight patterns, since most
-  // vertices are regular and share one; this halves the memory traffic per frame.
+  // weighted sums instead of Far's per-call mask computation (several times faster). Compact:
+  // neighbour indices per vertex plus a small table of distinct (tangent1, tangent2) weight
+  // patterns, since most vertices are regular and share one (~27 MB instead of ~66 MB for
+  // 614k vertices).
   std::vector<int> tangentOffsets;  // per finest vertex + 1, into tangentNeighbours
   std::vector<int> tangentNeighbours;
   std::vector<int> tangentPattern;    // per finest vertex: its first pair in tangentWeights
   std::vector<float> tangentWeights;  // (tangent1, tangent2) weight pairs
 
   std::vector<uint32_t> triangles;  // draw-vertex indices
-  std::vector<uint32_t>
-      refinedTriangles;  // refined-vertex indices (same as triangles without fvar)
+  // Refined-vertex indices; empty without face-varying channels (then equal to triangles).
+  std::vector<uint32_t> refinedTriangles;
   std::vector<int> triangleCoarseFace;
   std::vector<int> drawRefinedVertex;
   std::vector<std::vector<int>> drawFVarValue;
@@ -384,7 +388,7 @@ bool MeshRefiner::Impl::BuildRefiner(std::string* error) {
 
 void MeshRefiner::Impl::BuildStencils() {
   if (level == 0 || input.path != RefinementPath::Stencils) return;
-  using Factory = Far::StencilTableFactory;
+  using Factory = Far::StencilTableFactoryReal<float>;
   Factory::Options o;
   o.generateIntermediateLevels = false;  // only the finest level is drawn
   o.factorizeIntermediateLevels = true;  // stencils in terms of the cage: one pass per frame
@@ -661,6 +665,9 @@ const std::vector<int>& MeshRefiner::TriangleCoarseFace() const {
   return impl_->triangleCoarseFace;
 }
 int MeshRefiner::DrawVertexCount() const { return int(impl_->drawRefinedVertex.size()); }
+bool MeshRefiner::DrawVerticesAreRefinedVertices() const {
+  return impl_->input.faceVaryingIndices.empty();
+}
 const std::vector<int>& MeshRefiner::DrawVertexRefinedVertex() const {
   return impl_->drawRefinedVertex;
 }

@@ -71,6 +71,8 @@ class MeshRefiner {
   const std::vector<uint32_t>& Triangles() const;
   const std::vector<int>& TriangleCoarseFace() const;  // per triangle: its coarse face
   int DrawVertexCount() const;
+  // True without face-varying channels: draw vertex i is refined vertex i, no gather needed.
+  bool DrawVerticesAreRefinedVertices() const;
   const std::vector<int>& DrawVertexRefinedVertex() const;                // per draw vertex
   const std::vector<int>& DrawVertexFaceVaryingValue(int channel) const;  // per draw vertex
   // Per refined vertex -> per draw vertex (positions, normals, vertex/varying primvars).

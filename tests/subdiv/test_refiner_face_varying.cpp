@@ -87,6 +87,12 @@ TEST(MeshRefinerFaceVarying, SharedUvsKeepOneDrawVertexPerVertex) {
   std::string error;
   ASSERT_TRUE(r.Build(in, &error)) << error;
   EXPECT_EQ(r.DrawVertexCount(), r.RefinedVertexCount());
+  EXPECT_FALSE(r.DrawVerticesAreRefinedVertices());  // same count, but a remap all the same
+  MeshRefiner plain;
+  ASSERT_TRUE(plain.Build(Input(cube, 2), &error)) << error;
+  EXPECT_TRUE(plain.DrawVerticesAreRefinedVertices());
+  for (int d = 0; d < plain.DrawVertexCount(); ++d)
+    ASSERT_EQ(plain.DrawVertexRefinedVertex()[d], d);
 }
 
 TEST(MeshRefinerFaceVarying, UniformDataMapsToTheCoarseFace) {

@@ -237,6 +237,38 @@ TEST(MeshRefinerHardCases, CubeAtLevelSix) {
   EXPECT_LT(worst, 1e-3f);
 }
 
+TEST(MeshRefinerHardCases, DegenerateFacesAreRefinedOrReported) {
+  // Faces repeating a vertex, a face listed twice, a face of one repeated vertex.
+  const std::vector<std::vector<int>> faces = {
+      {0, 1, 1, 2}, {0, 1, 2, 0, 1, 2}, {0, 0, 0}, {0, 1, 2, 2, 1, 0}};
+  std::vector<float> points = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  for (SubdivisionScheme scheme :
+       {SubdivisionScheme::CatmullClark, SubdivisionScheme::Loop, SubdivisionScheme::None}) {
+    for (const std::vector<int>& indices : faces) {
+      RefinerInput in;
+      in.level = 2;
+      in.topology.scheme = scheme;
+      for (size_t i = 0; i < indices.size(); i += 3) in.topology.faceVertexCounts.push_back(3);
+      if (indices.size() == 4) in.topology.faceVertexCounts = {4};
+      in.topology.faceVertexIndices = indices;
+      in.faceVaryingIndices = {indices};
+      MeshRefiner r;
+      std::string error;
+      if (!r.Build(in, &error)) {
+        EXPECT_FALSE(error.empty());
+        continue;
+      }
+      std::vector<float> refined, normals, uv;
+      r.RefineVertex(points.data(), 3, &refined);
+      r.RefineFaceVarying(0, points.data(), 3, &uv);
+      r.ComputeNormals(refined, &normals);
+      for (float x : refined) ASSERT_TRUE(std::isfinite(x));
+      for (uint32_t d : r.Triangles()) ASSERT_LT(d, uint32_t(r.DrawVertexCount()));
+      ExpectUnitFiniteNormals(normals);
+    }
+  }
+}
+
 TEST(MeshRefinerHardCases, InvalidTopologyIsAMessage) {
   struct Case {
     const char* what;

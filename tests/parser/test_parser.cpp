@@ -485,3 +485,69 @@ TEST(Layer, FindPrimAndFindOrCreateOver) {
   EXPECT_EQ(layer.DefaultPrim(), "");
   EXPECT_FALSE(layer.GetDouble("metersPerUnit").has_value());
 }
+
+TEST(UsdaParser, RedeclarationWithAnotherTypeIsAWarningAndIgnored) {
+  // Found by review for the fuzzer's round trip: a later statement of another type must not
+  // retype values parsed earlier.
+  Diagnostics diag;
+  auto layer = Parse(R"(#usda 1.0
+def "P"
+{
+    float x = 1
+    int x.timeSamples = {
+        1: 2,
+    }
+    float x.timeSamples = {
+        3: 4,
+    }
+    rel x = </A>
+    rel r = </B>
+    float r = 2
+}
+)",
+                     diag);
+  ASSERT_TRUE(layer) << Messages(diag);
+  const auto warnings = diag.Warnings();
+  ASSERT_EQ(warnings.size(), 3u) << Messages(diag);
+  EXPECT_EQ(warnings[0].where.line, 5);
+  EXPECT_NE(warnings[0].message.find("declared with type 'float' at line 4"), std::string::npos)
+      << warnings[0].message;
+  EXPECT_NE(warnings[1].message.find("again with a relationship"), std::string::npos)
+      << warnings[1].message;
+  const PrimSpec* p = layer->FindPrim("/P");
+  ASSERT_EQ(p->properties.size(), 2u);
+  const PropertySpec* x = p->FindProperty("x");
+  EXPECT_EQ(x->typeName, "float");
+  EXPECT_FALSE(x->isRelationship);
+  ASSERT_EQ(x->timeSamples.size(), 1u);
+  EXPECT_EQ(x->timeSamples.at(3.0), Value::Number("float", 4));
+  EXPECT_TRUE(p->FindProperty("r")->isRelationship);
+  EXPECT_EQ(p->FindProperty("r")->targets.explicitItems, std::vector<std::string>{"/B"});
+}
+
+TEST(UsdaParser, UnknownMetadataKeepsItsValueAsToken) {
+  Diagnostics diag;
+  auto layer = Parse(R"(#usda 1.0
+def "P" (
+    myQuoted = "a"
+    myBare = b
+    myList = [c, "d"]
+    myNumber = 3
+    myTuple = (1, 2, 3)
+    myAsset = @x.usda@
+    prepend myListOp = ["e"]
+)
+{
+}
+)",
+                     diag);
+  ASSERT_TRUE(layer) << Messages(diag);
+  const Dictionary& m = layer->FindPrim("/P")->metadata;
+  EXPECT_EQ(m.at("myQuoted"), Value::Text("token", "a"));
+  EXPECT_EQ(m.at("myBare"), Value::Text("token", "b"));
+  EXPECT_EQ(m.at("myList"), Value::Texts("token", {"c", "d"}, true));
+  EXPECT_EQ(m.at("myNumber"), Value::Number("double", 3));
+  EXPECT_EQ(m.at("myTuple"), Value::Numbers("double3", {1, 2, 3}, false));
+  EXPECT_EQ(m.at("myAsset"), Value::Text("asset", "x.usda"));
+  EXPECT_EQ(m.at("prepend myListOp"), Value::Texts("token", {"e"}, true));
+}

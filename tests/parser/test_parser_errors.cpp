@@ -185,3 +185,12 @@ TEST(UsdaParserErrors, OversizedTextIsRefusedBeforeParsing) {
   const Failure f = ParseFailure("#usda 1.0\ndef \"A\" {}\n", limits);
   EXPECT_HAS(f.message, "over the limit of 16 bytes");
 }
+
+TEST(UsdaParserErrors, NanTimeCodeIsRefused) {
+  // std::map<double, Value> cannot hold a NaN key: it would break the sample order.
+  const Failure f = ParseFailure(
+      "#usda 1.0\ndef \"A\"\n{\n    float x.timeSamples = {\n        -nan: 1,\n    }\n}\n");
+  EXPECT_EQ(f.line, 5);
+  EXPECT_EQ(f.column, 9);
+  EXPECT_EQ(f.message, "a time code cannot be nan");
+}

@@ -54,7 +54,7 @@ TEST_P(ExternalScene, Renders) {
   auto stage = StageRender::FromFile(path, diag);
   ASSERT_TRUE(stage) << (diag.All().empty() ? "no stage" : diag.All()[0].Format());
   RenderRequest request;
-  request.resolution = glm::ivec2(96, 72);
+  request.resolution = glm::ivec2(256, 192);  // animated_cube_translation: a 1-unit cube seen from 1129 units
   RenderedFrame f;
   ASSERT_TRUE(stage->Render(stage->startTime(), request, &f))
       << (stage->diagnostics().Errors().empty() ? "" : stage->diagnostics().Errors()[0].Format());

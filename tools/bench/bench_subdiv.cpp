@@ -81,9 +81,7 @@ void BM_SubdivBuild(benchmark::State& state) {
 BENCHMARK(BM_SubdivBuild)
     ->ArgsProduct({{int(RefinementPath::Stencils), int(RefinementPath::LevelByLevel)}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+    ->Iterations(1);  // seconds each: once keeps `hdstylized bench` short
 
 void BM_SubdivRefineVertex(benchmark::State& state) {
   RefinementPath path = RefinementPath(state.range(0));

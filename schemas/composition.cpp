@@ -776,7 +776,6 @@ void StageBuilder::ComposeChildren(Stage& stage, Prim& parent, const Node& paren
 
 std::unique_ptr<Stage> StageBuilder::Open(const std::string& path) {
   std::string resolved = ResolveAssetPath(path, "");
-  Diagnostics local;
   auto root = LoadLayer(resolved, {resolved, 0, 0, ""}, "");
   if (!root) return nullptr;
   return Compose(root);

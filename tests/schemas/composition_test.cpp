@@ -446,6 +446,54 @@ def "Binary" ( references = @binary.usd@ ) {}
   EXPECT_NE(test::ErrorsText(diag).find("references @binary.usd@"), std::string::npos);
 }
 
+TEST(Composition, ReferencesResolveAgainstTheAuthoringLayerAndComposeAsListOps) {
+  ScratchDir dir;
+  dir.Write("sub/a.usda",
+            "#usda 1.0\n(\n defaultPrim = \"A\"\n)\ndef \"A\" { double fromA = 1 }\n");
+  dir.Write("sub/b.usda",
+            "#usda 1.0\n(\n defaultPrim = \"B\"\n)\ndef \"B\" { double fromB = 2 }\n");
+  dir.Write("sub/layer.usda", R"(#usda 1.0
+def "P" ( prepend references = [@a.usda@, @b.usda@] ) {}
+)");
+  std::string root = dir.Write("root.usda", R"(#usda 1.0
+(
+    subLayers = [@sub/layer.usda@]
+)
+over "P" ( delete references = @sub/a.usda@ ) {}
+)");
+  Diagnostics diag;
+  auto stage = Stage::Open(root, diag);
+  ASSERT_TRUE(stage);
+  EXPECT_FALSE(diag.HasErrors()) << test::ErrorsText(diag);
+  const Prim* p = stage->GetPrim("/P");
+  ASSERT_TRUE(p);
+  // sub/layer.usda's @b.usda@ is sub/b.usda; the root layer's delete names @sub/a.usda@, which is
+  // a different asset path as authored, so a.usda still composes (USD compares authored paths).
+  EXPECT_EQ(p->Get("fromB", 0).AsDouble(), 2.0);
+  EXPECT_EQ(p->Get("fromA", 0).AsDouble(), 1.0);
+}
+
+TEST(Composition, DeletedReferenceDoesNotCompose) {
+  ScratchDir dir;
+  dir.Write("a.usda", "#usda 1.0\n(\n defaultPrim = \"A\"\n)\ndef \"A\" { double fromA = 1 }\n");
+  dir.Write("b.usda", "#usda 1.0\n(\n defaultPrim = \"B\"\n)\ndef \"B\" { double fromB = 2 }\n");
+  dir.Write("layer.usda",
+            "#usda 1.0\ndef \"P\" ( prepend references = [@a.usda@, @b.usda@] ) {}\n");
+  std::string root = dir.Write("root.usda", R"(#usda 1.0
+(
+    subLayers = [@layer.usda@]
+)
+over "P" ( delete references = @a.usda@ ) {}
+)");
+  Diagnostics diag;
+  auto stage = Stage::Open(root, diag);
+  ASSERT_TRUE(stage);
+  const Prim* p = stage->GetPrim("/P");
+  EXPECT_FALSE(p->Get("fromA", 0).HasValue());
+  EXPECT_EQ(p->Get("fromB", 0).AsDouble(), 2.0);
+  EXPECT_EQ(stage->usedLayers().size(), 3u);  // root, layer, b: a.usda is never opened
+}
+
 TEST(Composition, TraverseSkipsClassesOversAndInactivePrims) {
   Diagnostics diag;
   auto stage = StageFromText(R"(#usda 1.0

@@ -14,10 +14,11 @@
 namespace hds {
 
 // How vertex/varying/face-varying data reaches the finest level each call. Measured on a
-// 9.6k-vertex torus cage -> level 3 (614k vertices, tools/bench/bench_subdiv.cpp, CPU time):
-// the stencil tables add ~1.7 s to a ~1.3 s Build (~2.3 s with an st channel) and make
-// RefineVertex ~11 ms instead of ~16 ms, so they pay off only after ~300 refinements of one
-// topology. LevelByLevel is the default; choose Stencils for long animations of points.
+// 9.6k-vertex torus cage -> level 3 (614k vertices, tools/bench/bench_subdiv.cpp, CPU time on
+// the shared 2-core machine): the stencil tables add ~1.7-2.6 s to a ~1.2-1.4 s Build, while
+// RefineVertex costs 11-16 ms either way (the difference between the paths within the
+// noise). A whole sequence is cheaper level by level unless one topology is refined many
+// hundreds of times, so LevelByLevel is the default.
 enum class RefinementPath {
   LevelByLevel,  // Far::PrimvarRefiner level by level per call (no build cost)
   Stencils       // Far::StencilTable (vertex, varying, each face-varying channel) built once

@@ -35,6 +35,41 @@ double Dot(const double* a, const double* b, int n) {
   return sum;
 }
 
+// row[k] -= a * x[k] + b * y[k] for k < n: the rank-2 update of a two-sided reflection.
+void SubtractTwo(double* row, double a, const double* x, double b, const double* y, int n) {
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d va = _mm_set1_pd(a), vb = _mm_set1_pd(b);
+  for (; k + 2 <= n; k += 2) {
+    const __m128d update =
+        _mm_add_pd(_mm_mul_pd(va, _mm_loadu_pd(x + k)), _mm_mul_pd(vb, _mm_loadu_pd(y + k)));
+    _mm_storeu_pd(row + k, _mm_sub_pd(_mm_loadu_pd(row + k), update));
+  }
+#endif
+  for (; k < n; ++k) row[k] -= a * x[k] + b * y[k];
+}
+
+// out[j] = |p - (xs[j], ys[j], zs[j])| for j < n: one row of the kernel matrix, phi(r) = |r|.
+void DistanceRow(const glm::dvec3& p, const double* xs, const double* ys, const double* zs, int n,
+                 double* out) {
+  int j = 0;
+#if defined(__SSE2__)
+  const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y), pz = _mm_set1_pd(p.z);
+  for (; j + 2 <= n; j += 2) {
+    const __m128d dx = _mm_sub_pd(_mm_loadu_pd(xs + j), px);
+    const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ys + j), py);
+    const __m128d dz = _mm_sub_pd(_mm_loadu_pd(zs + j), pz);
+    _mm_storeu_pd(out + j,
+                  _mm_sqrt_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)),
+                                         _mm_mul_pd(dz, dz))));
+  }
+#endif
+  for (; j < n; ++j) {
+    const double dx = xs[j] - p.x, dy = ys[j] - p.y, dz = zs[j] - p.z;
+    out[j] = std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+}
+
 // Lower Cholesky factor of sign * S + shift I, S the m x m block of the row-major matrix `s`
 // (row stride `stride`) at `s`. Only the lower part of `l` is written and read. False when a
 // pivot is not positive: the block is not numerically positive definite.
@@ -378,14 +413,15 @@ RbfInterpolant RbfInterpolant::Fit(const std::vector<glm::dvec3>& inputPoints,
   Workspace& workspace = ThreadWorkspace();
   std::vector<double>& a = workspace.kernel;
   a.resize(static_cast<size_t>(n) * n);
+  std::vector<double> xs(n), ys(n), zs(n);
   for (int i = 0; i < n; ++i) {
-    a[static_cast<size_t>(i) * n + i] = 0.0;
-    for (int j = i + 1; j < n; ++j) {
-      const double d = glm::length(points[i] - points[j]);
-      a[static_cast<size_t>(i) * n + j] = d;
-      a[static_cast<size_t>(j) * n + i] = d;
-    }
+    xs[i] = points[i].x;
+    ys[i] = points[i].y;
+    zs[i] = points[i].z;
   }
+  for (int i = 0; i < n; ++i)
+    DistanceRow(points[i], xs.data(), ys.data(), zs.data(), n,
+                a.data() + static_cast<size_t>(i) * n);
   std::vector<double> u(n), z(n);
   for (int j = 0; j < r; ++j) {
     const std::vector<double>& v = reflectors[j];
@@ -395,10 +431,8 @@ RbfInterpolant RbfInterpolant::Fit(const std::vector<glm::dvec3>& inputPoints,
       vu += v[i] * u[i];
     }
     for (int i = 0; i < n; ++i) z[i] = tau[j] * u[i] - 0.5 * tau[j] * tau[j] * vu * v[i];
-    for (int i = 0; i < n; ++i) {
-      double* row = a.data() + static_cast<size_t>(i) * n;
-      for (int k = 0; k < n; ++k) row[k] -= v[i] * z[k] + z[i] * v[k];
-    }
+    for (int i = 0; i < n; ++i)
+      SubtractTwo(a.data() + static_cast<size_t>(i) * n, v[i], z.data(), z[i], v.data(), n);
   }
   std::vector<double> g(values.size());  // g = Q^T f, per channel (column-major n x nc)
   for (int c = 0; c < nc; ++c) {
@@ -501,9 +535,14 @@ RbfInterpolant RbfInterpolant::Fit(const std::vector<glm::dvec3>& inputPoints,
     rbf.packedW_[i] = static_cast<float>(rbf.weights_[static_cast<size_t>(i) * nc]);
   }
 
+  std::vector<double> row(n), w0(n);
+  for (int i = 0; i < n; ++i) w0[i] = rbf.weights_[static_cast<size_t>(i) * nc];
   for (int i = 0; i < n; ++i) {
-    const double residual = std::abs(rbf.Evaluate(points[i] * scale + origin) - values[i * nc]);
-    report.maxResidual = std::max(report.maxResidual, residual);
+    DistanceRow(points[i], xs.data(), ys.data(), zs.data(), n, row.data());
+    const double value = rbf.polynomial_[0] + rbf.polynomial_[nc] * points[i].x +
+                         rbf.polynomial_[2 * nc] * points[i].y +
+                         rbf.polynomial_[3 * nc] * points[i].z + Dot(w0.data(), row.data(), n);
+    report.maxResidual = std::max(report.maxResidual, std::abs(value - values[i * nc]));
   }
   report.stabilization = Join(notes);
   report.solveMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

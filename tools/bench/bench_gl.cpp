@@ -1,7 +1,10 @@
 // The raster baseline the renderer's passes are compared against: a 1M-triangle grid at
-// 1920x1080 with a trivial Lambert shader, glFinish per frame (llvmpipe: TOOLCHAIN.md reports
-// ~72 ms into RGBA32F + depth, ~87 ms with 3 targets, ~61 ms into RGBA8). "CPU" is the whole
-// process (llvmpipe's threads included): on a busy machine it moves less than wall time.
+// 1920x1080 with a trivial Lambert shader, glFinish per frame. The grid covers every pixel with
+// ~2-pixel triangles, like a dense mesh filling the frame; shrinking it to a few pixels removes
+// about half of the cost on llvmpipe (the rest is vertex work and triangle setup). TOOLCHAIN.md
+// reports ~72 ms (RGBA32F + depth), ~87 ms (3 targets), ~61 ms (RGBA8) for its own grid. "CPU"
+// is the whole process (llvmpipe's threads included): on a busy machine it moves less than wall
+// time.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace hds {
@@ -30,7 +29,8 @@ FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
   const glm::vec3 center = glm::vec3((lo + hi) * 0.5);
   const float radius = std::max(1e-6f, float(glm::length(hi - lo)) * 0.5f);
   const float fovY = glm::radians(30.0f);
-  const float fitFov = aspect < 1.0 ? 2.0f * std::atan(std::tan(fovY * 0.5f) * float(aspect)) : fovY;
+  const float fitFov =
+      aspect < 1.0 ? 2.0f * std::atan(std::tan(fovY * 0.5f) * float(aspect)) : fovY;
   const float distance = radius / std::sin(fitFov * 0.5f) * 1.05f;
   const bool zUp = delegate.stage().upAxis() == 'Z';
   const glm::vec3 front = zUp ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, 1);
@@ -38,7 +38,8 @@ FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
   FrameCamera c;
   c.position = center + front * distance;
   c.view = glm::lookAt(c.position, center, up);
-  c.clipping = glm::vec2(std::max(distance - radius * 1.5f, distance * 1e-3f), distance + radius * 1.5f);
+  c.clipping =
+      glm::vec2(std::max(distance - radius * 1.5f, distance * 1e-3f), distance + radius * 1.5f);
   c.projection = glm::perspective(fovY, float(aspect), c.clipping.x, c.clipping.y);
   return c;
 }

@@ -39,8 +39,10 @@ void GpuTexture::SetFilter(GpuFilter filter) {
                       filter == GpuFilter::Nearest ? GL_NEAREST
                       : mip                        ? GL_LINEAR_MIPMAP_LINEAR
                                                    : GL_LINEAR);
-  glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, filter == GpuFilter::Nearest ? GL_NEAREST : GL_LINEAR);
-  glTextureParameterf(id_, GL_TEXTURE_MAX_ANISOTROPY, filter == GpuFilter::Anisotropic ? 16.0f : 1.0f);
+  glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER,
+                      filter == GpuFilter::Nearest ? GL_NEAREST : GL_LINEAR);
+  glTextureParameterf(id_, GL_TEXTURE_MAX_ANISOTROPY,
+                      filter == GpuFilter::Anisotropic ? 16.0f : 1.0f);
 }
 
 }  // namespace hds

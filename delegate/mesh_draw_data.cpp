@@ -6,24 +6,35 @@ int AttributeWidth(DrawAttribute a) {
   switch (a) {
     case DrawAttribute::Position:
     case DrawAttribute::Normal:
-    case DrawAttribute::DisplayColor: return 3;
-    case DrawAttribute::St: return 2;
+    case DrawAttribute::DisplayColor:
+      return 3;
+    case DrawAttribute::St:
+      return 2;
     case DrawAttribute::DiffuseOffset:
-    case DrawAttribute::SpecularOffset: return 1;
-    case DrawAttribute::Count: break;
+    case DrawAttribute::SpecularOffset:
+      return 1;
+    case DrawAttribute::Count:
+      break;
   }
   return 0;
 }
 
 const char* AttributeName(DrawAttribute a) {
   switch (a) {
-    case DrawAttribute::Position: return "points";
-    case DrawAttribute::Normal: return "normals";
-    case DrawAttribute::St: return "st";
-    case DrawAttribute::DiffuseOffset: return "stylized:diffuseOffset";
-    case DrawAttribute::SpecularOffset: return "stylized:specularOffset";
-    case DrawAttribute::DisplayColor: return "displayColor";
-    case DrawAttribute::Count: break;
+    case DrawAttribute::Position:
+      return "points";
+    case DrawAttribute::Normal:
+      return "normals";
+    case DrawAttribute::St:
+      return "st";
+    case DrawAttribute::DiffuseOffset:
+      return "stylized:diffuseOffset";
+    case DrawAttribute::SpecularOffset:
+      return "stylized:specularOffset";
+    case DrawAttribute::DisplayColor:
+      return "displayColor";
+    case DrawAttribute::Count:
+      break;
   }
   return "";
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -19,20 +18,22 @@ constexpr int kMaxLights = 8;
 // Milliseconds of GPU work since `start`, waiting for the GPU to finish it.
 double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
   glFinish();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 // Color target formats of the shading pass: color, then the AOVs when asked for.
 std::vector<GLenum> ShadeFormats(const RenderRequest& r, bool aovs) {
   std::vector<GLenum> formats = {r.precision == ColorPrecision::Float16 ? GLenum(GL_RGBA16F)
-                                                                         : GLenum(GL_RGBA32F)};
+                                                                        : GLenum(GL_RGBA32F)};
   if (aovs) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_R32F});
   return formats;
 }
 
 bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& formats, bool depth,
                   std::string* error) {
-  if (fb.IsValid() && fb.Width() == w && fb.Height() == h && fb.ColorCount() == int(formats.size())) {
+  if (fb.IsValid() && fb.Width() == w && fb.Height() == h &&
+      fb.ColorCount() == int(formats.size())) {
     bool same = true;
     for (size_t i = 0; i < formats.size(); ++i) same = same && fb.ColorFormat(int(i)) == formats[i];
     if (same && (fb.DepthTexture() != 0) == depth) return true;
@@ -146,9 +147,9 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
 }
 
 const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
-                                              const MaterialPrim& material,
-                                              const FrameSetup& frame, Diagnostics& diag,
-                                              FrameStats& stats, std::string* error) {
+                                              const MaterialPrim& material, const FrameSetup& frame,
+                                              Diagnostics& diag, FrameStats& stats,
+                                              std::string* error) {
   std::vector<std::string> defines;
   if (frame.aovs) defines.push_back("HDS_AOVS");
   if (frame.request->bareLambert) {
@@ -304,7 +305,8 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   const glm::ivec2 resolution = request.resolution.x > 0 ? request.resolution : settings.resolution;
   frame.width = std::max(1, resolution.x);
   frame.height = std::max(1, resolution.y);
-  frame.factor = std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
+  frame.factor =
+      std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
   frame.internalWidth = frame.width * frame.factor;
   frame.internalHeight = frame.height * frame.factor;
   frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
@@ -319,8 +321,8 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     return false;
   frame.eye = glm::dvec3(glm::inverse(glm::dmat4(frame.camera.view))[3]);
   // The view without its translation, applied to eye-relative positions.
-  frame.viewRotation = glm::mat4(glm::dmat4(frame.camera.view) *
-                                 glm::translate(glm::dmat4(1.0), frame.eye));
+  frame.viewRotation =
+      glm::mat4(glm::dmat4(frame.camera.view) * glm::translate(glm::dmat4(1.0), frame.eye));
   frame.viewProjection = frame.camera.projection * frame.viewRotation;
 
   for (const auto& [path, light] : index.lights()) {
@@ -340,7 +342,8 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
     for (const MaterialRange& range : mesh->drawData().ranges) {
-      if (!frame.materialIds.count(range.materialPath)) frame.materialIds[range.materialPath] = nextId++;
+      if (!frame.materialIds.count(range.materialPath))
+        frame.materialIds[range.materialPath] = nextId++;
       const MaterialPrim& material = index.MaterialFor(range.materialPath);
       if (material.usesEdgeField())
         widestEdge = std::max(widestEdge, material.EdgeWidthPixels(float(frame.internalHeight)));
@@ -362,9 +365,9 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     start = Clock::now();
     const int samples = request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples;
     if (!edgeField_->Run(*shaders_, *image_, geometryBuffer_.ColorTexture(0),
-                         geometryBuffer_.ColorTexture(1), frame.internalWidth,
-                         frame.internalHeight, widestEdge, frame.edgeSettings, request.edgeMethod,
-                         std::max(1, samples), &error))
+                         geometryBuffer_.ColorTexture(1), frame.internalWidth, frame.internalHeight,
+                         widestEdge, frame.edgeSettings, request.edgeMethod, std::max(1, samples),
+                         &error))
       return fail("edge field pass");
     stats.passes.push_back("edgeField");
     stats.AddTime("edgeField", FinishAndMeasure(start));

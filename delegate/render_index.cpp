@@ -11,9 +11,15 @@ void RenderIndex::Populate() {
   for (const PrimEntry& entry : delegate_.Populate()) {
     tracker_.Track(entry.path, delegate_.TimeVaryingBits(entry.path));
     switch (entry.kind) {
-      case PrimKind::Mesh: meshes_[entry.path] = std::make_unique<MeshPrim>(entry.path); break;
-      case PrimKind::Camera: cameras_[entry.path] = CameraData{}; break;
-      case PrimKind::Light: lights_[entry.path] = LightData{}; break;
+      case PrimKind::Mesh:
+        meshes_[entry.path] = std::make_unique<MeshPrim>(entry.path);
+        break;
+      case PrimKind::Camera:
+        cameras_[entry.path] = CameraData{};
+        break;
+      case PrimKind::Light:
+        lights_[entry.path] = LightData{};
+        break;
       case PrimKind::Material:
         materials_[entry.path] = std::make_unique<MaterialPrim>(entry.path);
         break;

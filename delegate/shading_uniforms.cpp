@@ -5,7 +5,8 @@
 namespace hds {
 
 void SetRampUniforms(const GlProgram& p, const std::string& name, const sl::Ramp& ramp) {
-  p.SetUniform(name + ".positions", std::vector<float>(ramp.positions, ramp.positions + HDS_MAX_TONES));
+  p.SetUniform(name + ".positions",
+               std::vector<float>(ramp.positions, ramp.positions + HDS_MAX_TONES));
   p.SetUniform(name + ".colors", std::vector<glm::vec3>(ramp.colors, ramp.colors + HDS_MAX_TONES));
   p.SetUniform(name + ".count", ramp.count);
   p.SetUniform(name + ".interpolation", ramp.interpolation);
@@ -29,7 +30,8 @@ void SetToonUniforms(const GlProgram& p, const std::string& name, const sl::Toon
   SetToneEffectsUniforms(p, name + ".specularEffects", toon.specularEffects);
 }
 
-void SetLitSphereUniforms(const GlProgram& p, const std::string& name, const sl::LitSphereParams& ls) {
+void SetLitSphereUniforms(const GlProgram& p, const std::string& name,
+                          const sl::LitSphereParams& ls) {
   p.SetUniform(name + ".specularModel", ls.specularModel);
   p.SetUniform(name + ".orientation", ls.orientation);
   p.SetUniform(name + ".highlightTranslate", ls.highlightTranslate);
@@ -61,27 +63,6 @@ void SetLightUniforms(const GlProgram& p, const std::string& arrayName,
     p.SetUniform(n + ".straightR2", l.straightR2);
     p.SetUniform(n + ".straightAutoOrient", l.straightAutoOrient);
   }
-}
-
-sl::ShadingLight ToShadingLight(const LightData& light) {
-  sl::ShadingLight s{};
-  s.type = light.type == LightType::Distant ? sl::HDS_LIGHT_DISTANT : sl::HDS_LIGHT_SPHERE;
-  const glm::dmat3 axes(light.worldTransform);
-  s.du = glm::vec3(sl::safeNormalize(glm::vec3(axes[0]), glm::vec3(1, 0, 0)));
-  s.dv = glm::vec3(sl::safeNormalize(glm::vec3(axes[1]), glm::vec3(0, 1, 0)));
-  s.dw = glm::vec3(sl::safeNormalize(glm::vec3(axes[2]), glm::vec3(0, 0, 1)));
-  s.position = glm::vec3(light.Position());
-  s.radiance = light.Radiance();
-  s.hasCone = light.hasCone && light.coneAngle < 90.0f;
-  s.coneAngle = glm::radians(light.coneAngle);
-  s.coneSoftness = light.coneSoftness;
-  if (light.straight) {
-    s.straightAmount = light.straight->amount;
-    s.straightR1 = light.straight->r1;
-    s.straightR2 = light.straight->r2;
-    s.straightAutoOrient = light.straight->autoOrient;
-  }
-  return s;
 }
 
 }  // namespace hds

@@ -8,6 +8,7 @@
 #include "delegate/gl_program.h"
 #include "schemas/light.h"
 #include "shading/glsl_cpp.h"
+#include "shading/reference_shader.h"  // ToShadingLight
 
 namespace hds {
 
@@ -17,8 +18,5 @@ void SetToonUniforms(const GlProgram& p, const std::string& name, const sl::Toon
 void SetLitSphereUniforms(const GlProgram& p, const std::string& name, const sl::LitSphereParams& ls);
 void SetLightUniforms(const GlProgram& p, const std::string& arrayName,
                       const std::vector<sl::ShadingLight>& lights);
-
-// The world-space light the shaders see, from the stage's light.
-sl::ShadingLight ToShadingLight(const LightData& light);
 
 }  // namespace hds

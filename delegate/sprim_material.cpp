@@ -18,7 +18,8 @@ void MaterialPrim::Sync(SceneDelegate& delegate, DirtyBits* dirtyBits) {
   if (material_.kind == StylizedMaterialKind::None) {
     SourceLocation where;
     where.prim = path_;
-    delegate.diagnostics().Warning(where, "material has no surface shader; the toon fallback is used");
+    delegate.diagnostics().Warning(where,
+                                   "material has no surface shader; the toon fallback is used");
     material_.kind = StylizedMaterialKind::Toon;
   }
   useDisplayColor_ = false;
@@ -28,9 +29,8 @@ void MaterialPrim::Sync(SceneDelegate& delegate, DirtyBits* dirtyBits) {
     // as Hydra's fallback does.
     if (material_.toon.fromPreviewSurface) {
       const ShaderNode* surface = network->Surface();
-      const bool authoredColor =
-          surface && (surface->connections.count("diffuseColor") ||
-                      !material_.toon.diffuseTexture.empty());
+      const bool authoredColor = surface && (surface->connections.count("diffuseColor") ||
+                                             !material_.toon.diffuseTexture.empty());
       useDisplayColor_ = !authoredColor && material_.toon.diffuseColor == glm::vec3(1.0f);
     }
   } else {

@@ -1,0 +1,6 @@
+# Runs build/bin/hdstylized as a child process: the malformed-stage corpus and the options.
+hds_add_test(cli_tests
+  SOURCES cli_test.cpp
+  LIBS hds_delegate nlohmann_json::nlohmann_json
+  LABELS cli)
+add_dependencies(cli_tests hdstylized)

@@ -1,0 +1,307 @@
+// `hdstylized` as a user runs it: a corpus of malformed stages (tests/cli/malformed/) never
+// crashes the binary, every failure names the file (and line/prim) and exits 1 without leaving
+// an output or temporary file, usable remainders render with the problem reported, and the
+// options behave as the usage text says.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "delegate/image_writer.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBinary = std::string(HDS_BINARY_DIR) + "/bin/hdstylized";
+const std::string kMalformed = "tests/cli/malformed/";
+
+struct RunResult {
+  std::string output;  // stdout + stderr
+  int exitCode = -1;   // -1 when killed by a signal
+  int signal = 0;
+};
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+RunResult RunHds(const std::vector<std::string>& args) {
+  std::string cmd = Quote(kBinary);
+  for (const std::string& a : args) cmd += " " + Quote(a);
+  cmd += " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  // popen runs /bin/sh -c; a signal in the child shows as the shell's 128+N or as WIFSIGNALED.
+  if (WIFSIGNALED(status)) {
+    r.signal = WTERMSIG(status);
+  } else if (WIFEXITED(status)) {
+    r.exitCode = WEXITSTATUS(status);
+    if (r.exitCode > 128 && r.exitCode != 130) r.signal = r.exitCode - 128;
+  }
+  return r;
+}
+
+// A fresh empty directory per test.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hds_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
+  std::set<std::string> Files() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
+    return names;
+  }
+  fs::path dir_;
+};
+
+#define EXPECT_NO_SIGNAL(r) EXPECT_EQ((r).signal, 0) << "killed by signal:\n" << (r).output
+
+struct BadCase {
+  const char* file;
+  std::vector<std::string> mustSay;  // substrings of the message (besides the file name)
+};
+
+// The stage cannot be used: exit 1, one clear error, no image and no temp file.
+const BadCase kUnusable[] = {
+    {"truncated.usda", {":12:", "/World/Quad", "expected ')'", "end of file"}},
+    {"unbalanced_braces.usda", {":11:", "expected '}'", "prim 'World'", "line 3"}},
+    {"unterminated_string.usda", {":3:", "unterminated string", "closing '\"'"}},
+    {"binary_garbage.usda", {":1:1:", "expected the '#usda 1.0' header"}},
+    {"empty.usda", {"expected the '#usda 1.0' header", "end of file"}},
+    {"usdc_magic.usd", {"binary USD (usdc)", "usdcat"}},
+    {"directory_stage.usda", {"not a regular file"}},
+    {"truncated.gltf", {"not a readable glTF file", "parse error"}},
+    {"mesh_index_oob.gltf", {"not a readable glTF file", "indices"}},
+};
+
+TEST_F(Cli, UnusableStagesFailWithTheFileNamedAndNoOutput) {
+  for (const BadCase& c : kUnusable) {
+    SCOPED_TRACE(c.file);
+    const std::string stage = kMalformed + c.file;
+    for (const char* command : {"render", "inspect"}) {
+      SCOPED_TRACE(command);
+      RunResult r = std::string(command) == "render"
+                        ? RunHds({"render", stage, "-o", Out("out.png"), "--res", "64x64"})
+                        : RunHds({"inspect", stage});
+      EXPECT_NO_SIGNAL(r);
+      EXPECT_EQ(r.exitCode, 1) << r.output;
+      EXPECT_NE(r.output.find(stage), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+      for (const std::string& s : c.mustSay)
+        EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+      EXPECT_EQ(r.output.find("frame "), std::string::npos) << "rendering started:\n" << r.output;
+      EXPECT_TRUE(Files().empty()) << "left a file behind: " << *Files().begin();
+    }
+  }
+}
+
+// True when the PNG has pixels that are not background (alpha > 0).
+size_t CoveredPixels(const std::string& png) {
+  hds::LoadedImage img;
+  std::string error;
+  if (!hds::ReadImage(png, &img, &error)) {
+    ADD_FAILURE() << error;
+    return 0;
+  }
+  const hds::ImageChannel* a = img.Find("A");
+  if (!a) {
+    ADD_FAILURE() << "no alpha channel in " << png;
+    return 0;
+  }
+  size_t n = 0;
+  for (float v : a->values) n += v > 0.5f;
+  return n;
+}
+
+// A broken part of a usable stage: reported (file, line, prim, what was expected), skipped, and
+// the rest renders (exit 0, one image). inspect reports the same error and, as its usage says,
+// exits 1 while still printing the tree.
+struct PartialCase {
+  const char* file;
+  std::vector<std::string> mustSay;
+  bool restHasGeometry;  // a valid Quad renders beside the broken part
+};
+
+const PartialCase kPartial[] = {
+    {"index_out_of_range.usda",
+     {":8:", "/World/Bad", "faceVertexIndices[3] = 99", "'points' has 4 entries"},
+     true},
+    {"huge_count.usda", {":7:", "/World/Huge", "sum to 2147483647", "has 4 entries"}, true},
+    {"wrong_types.usda", {":7:9:", "/World/Quad", "expected int[]", "found a string"}, false},
+    {"missing_reference.usda", {":5:", "/World/Gone", "does_not_exist.usda", "no such file"}, true},
+    {"cycle_a.usda", {"cycle_b.usda:3:", "/World", "composition cycle"}, false},
+};
+
+TEST_F(Cli, BrokenPartsAreReportedAndTheRestRenders) {
+  for (const PartialCase& c : kPartial) {
+    SCOPED_TRACE(c.file);
+    const std::string stage = kMalformed + c.file;
+    RunResult r = RunHds({"render", stage, "-o", Out("out.png"), "--res", "64x64"});
+    EXPECT_NO_SIGNAL(r);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    for (const std::string& s : c.mustSay)
+      EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+    EXPECT_EQ(Files(), std::set<std::string>{"out.png"});
+    if (c.restHasGeometry && Files().count("out.png")) {
+      EXPECT_GT(CoveredPixels(Out("out.png")), 50u);
+    }
+    fs::remove(Out("out.png"));
+
+    RunResult i = RunHds({"inspect", stage});
+    EXPECT_NO_SIGNAL(i);
+    EXPECT_EQ(i.exitCode, 1) << i.output;
+    EXPECT_NE(i.output.find("prims:"), std::string::npos) << i.output;
+    for (const std::string& s : c.mustSay)
+      EXPECT_NE(i.output.find(s), std::string::npos) << s << "\n" << i.output;
+  }
+}
+
+TEST_F(Cli, MissingTextureIsReportedAndTheMeshStillRenders) {
+  const std::string stage = kMalformed + "missing_texture.usda";
+  RunResult r = RunHds({"render", stage, "-o", Out("out.png"), "--res", "64x64"});
+  EXPECT_NO_SIGNAL(r);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("no_such_texture.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot read texture"), std::string::npos) << r.output;
+  ASSERT_EQ(Files(), std::set<std::string>{"out.png"});
+  EXPECT_GT(CoveredPixels(Out("out.png")), 50u);
+}
+
+TEST_F(Cli, SeveralFramesIntoOneFileIsAnErrorBeforeRendering) {
+  RunResult r = RunHds(
+      {"render", "stages/demo.usda", "--frames", "1-3", "-o", Out("out.png"), "--res", "64x64"});
+  EXPECT_NO_SIGNAL(r);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("no frame number"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("3 frames"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("frame 1:"), std::string::npos) << r.output;
+  EXPECT_TRUE(Files().empty());
+}
+
+TEST_F(Cli, UnwritableOutputDirectoryFailsBeforeRendering) {
+  std::ofstream(Out("plainfile")) << "x";
+  // A regular file as the output directory: unwritable even for root (who ignores modes).
+  for (const std::string& out : {Out("plainfile") + "/out.png", Out("missing") + "/out.####.exr"}) {
+    SCOPED_TRACE(out);
+    RunResult r =
+        RunHds({"render", "stages/demo.usda", "--frames", "1-48", "-o", out, "--res", "64x64"});
+    EXPECT_NO_SIGNAL(r);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find(out), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("frame "), std::string::npos) << "rendering started:\n" << r.output;
+  }
+  EXPECT_EQ(Files(), std::set<std::string>{"plainfile"});
+}
+
+TEST_F(Cli, UnknownOptionIsAUsageError) {
+  RunResult r = RunHds({"render", "stages/demo.usda", "-o", Out("out.png"), "--bogus"});
+  EXPECT_NO_SIGNAL(r);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown option '--bogus'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("usage: hdstylized render"), std::string::npos) << r.output;
+  EXPECT_TRUE(Files().empty());
+
+  RunResult m = RunHds({"frobnicate"});
+  EXPECT_EQ(m.exitCode, 2) << m.output;
+  EXPECT_NE(m.output.find("unknown command 'frobnicate'"), std::string::npos) << m.output;
+  RunResult i = RunHds({"inspect", "stages/demo.usda", "--bogus"});
+  EXPECT_EQ(i.exitCode, 2) << i.output;
+  EXPECT_NE(i.output.find("usage: hdstylized inspect"), std::string::npos) << i.output;
+}
+
+TEST_F(Cli, EglInfoPrintsTheRenderer) {
+  RunResult r = RunHds({"render", "--egl-info"});
+  EXPECT_NO_SIGNAL(r);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("vendor: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("renderer: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("version: 4."), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, FramesWithAovsAndStats) {
+  RunResult r =
+      RunHds({"render", "stages/demo.usda", "--frames", "1-3", "-o", Out("out.####.exr"), "--aov",
+              "color,depth,normal,id", "--stats", Out("s.json"), "--res", "64x48"});
+  EXPECT_NO_SIGNAL(r);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(Files(),
+            (std::set<std::string>{"out.0001.exr", "out.0002.exr", "out.0003.exr", "s.json"}));
+  for (int f = 1; f <= 3; ++f) {
+    SCOPED_TRACE(f);
+    hds::LoadedImage img;
+    std::string error;
+    ASSERT_TRUE(hds::ReadImage(Out("out.000" + std::to_string(f) + ".exr"), &img, &error)) << error;
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 48);
+    for (const char* ch : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "id"})
+      EXPECT_TRUE(img.Find(ch)) << "missing channel " << ch;
+    EXPECT_EQ(img.metadata["hds:frame"], std::to_string(f));
+    // The creature covers part of the frame: ids and depth where alpha is.
+    const hds::ImageChannel* id = img.Find("id");
+    const hds::ImageChannel* z = img.Find("Z");
+    ASSERT_TRUE(id && z);
+    size_t withId = 0;
+    for (size_t p = 0; p < id->uintValues.size(); ++p)
+      if (id->uintValues[p] > 0) {
+        ++withId;
+        EXPECT_GT(z->values[p], 0.0f);
+      }
+    EXPECT_GT(withId, 100u);
+    EXPECT_LT(withId, size_t(64 * 48));
+  }
+  std::ifstream in(Out("s.json"));
+  nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(stats.is_discarded());
+  ASSERT_TRUE(stats["frames"].is_array());
+  ASSERT_EQ(stats["frames"].size(), 3u);
+  for (int f = 0; f < 3; ++f) {
+    const nlohmann::json& fr = stats["frames"][f];
+    for (const char* key :
+         {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes", "ms"})
+      EXPECT_TRUE(fr.contains(key)) << key;
+    EXPECT_EQ(fr["frame"].get<double>(), f + 1.0);
+    EXPECT_FALSE(fr["passes"].empty());
+    EXPECT_TRUE(fr["ms"].contains("sync"));
+  }
+  // Topology is refined once; later frames only re-evaluate what moves (the breathing head).
+  EXPECT_FALSE(stats["frames"][0]["refinedMeshes"].empty());
+  EXPECT_TRUE(stats["frames"][1]["refinedMeshes"].empty());
+  EXPECT_GT(stats["frames"][0]["uploadedBytes"].get<size_t>(),
+            stats["frames"][1]["uploadedBytes"].get<size_t>());
+}
+
+TEST_F(Cli, InspectPrintsThePrimTree) {
+  RunResult r = RunHds({"inspect", "stages/demo.usda"});
+  EXPECT_NO_SIGNAL(r);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  for (const char* s :
+       {"default prim: Demo", "prims:", "def Xform \"Demo\"", "def Mesh \"Head\"",
+        "material </Demo/Creature/Looks/Skin>", "frame range: 1 .. 48", "warnings (0):"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+}
+
+}  // namespace

@@ -41,6 +41,18 @@ bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& fo
   return fb.Create(w, h, formats, depth, error);
 }
 
+// Back faces of single-sided prims are culled (USD's doubleSided = false); a mirroring
+// transform flips which winding faces the camera.
+void SetFaceCulling(const MeshPrim& mesh, const glm::dmat4& model) {
+  if (mesh.IsDoubleSided()) {
+    glDisable(GL_CULL_FACE);
+    return;
+  }
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(glm::determinant(glm::dmat3(model)) < 0.0 ? GL_CW : GL_CCW);
+}
+
 }  // namespace
 
 struct RenderDelegate::FrameSetup {
@@ -134,6 +146,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
     const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh->worldTransform();
     program->SetUniform("uModel", glm::mat4(model));
     program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
+    SetFaceCulling(*mesh, model);
     const MeshDrawData& draw = mesh->drawData();
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
@@ -178,6 +191,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   } else {
     diffuse = TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
     if (diffuse) defines.push_back("HDS_DIFFUSE_TEXTURE");
+    if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
   }
   const bool edge = frame.edgeField && material.usesEdgeField();
   if (edge) defines.push_back("HDS_EDGE_FIELD");
@@ -217,6 +231,7 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     ++primIndex;
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
     const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh->worldTransform();
+    SetFaceCulling(*mesh, model);
     const MeshDrawData& draw = mesh->drawData();
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);

@@ -51,6 +51,15 @@ bool MaterialPrim::usesEdgeField() const {
   return IsLitSphere() ? material_.litSphere.UsesEdgeField() : material_.toon.UsesEdgeField();
 }
 
+bool MaterialPrim::usesToneEffects() const {
+  if (IsLitSphere()) return false;
+  const ToonMaterial& t = material_.toon;
+  for (const std::vector<float>* v : {&t.edgeWidth, &t.edgeSpecularWidth, &t.detailStrength})
+    for (float x : *v)
+      if (x != 0.0f) return true;
+  return false;
+}
+
 float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
   const float thickness =
       IsLitSphere() ? material_.litSphere.edgeThickness : material_.toon.edgeThickness;

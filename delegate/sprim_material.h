@@ -28,6 +28,8 @@ class MaterialPrim {
   bool useDisplayColor() const { return useDisplayColor_; }
   const std::string& diffuseTexture() const;
   bool usesEdgeField() const;
+  // Per-tone edge or detail threshold offsets (Eq. 5.8) are authored.
+  bool usesToneEffects() const;
   // The edge field width in pixels for an image `imageHeight` lines high.
   float EdgeWidthPixels(float imageHeight) const;
 

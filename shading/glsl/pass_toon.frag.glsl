@@ -1,6 +1,7 @@
 // The StylizedToon shading pass (Eq. 3.3 / 3.4 / 5.8): every light's brightness terms with the
 // mesh's offsets and the per-tone edge / detail threshold offsets, through the ramps, combined.
-// Variant defines: HDS_EDGE_FIELD (E from the edge pass), HDS_DIFFUSE_TEXTURE, HDS_AOVS.
+// Variant defines: HDS_TONE_EFFECTS (the material has per-tone edge or detail offsets),
+// HDS_EDGE_FIELD (E from the edge pass), HDS_DIFFUSE_TEXTURE, HDS_AOVS.
 #include "pass_surface_common.glsl"
 #include "hds_toon.glsl"
 
@@ -38,8 +39,15 @@ void main() {
 #endif
   s.D = vSt.y;
 
+#ifdef HDS_TONE_EFFECTS
   ToneOffsets diffuseThresholds = hdsToneOffsets(uToon.diffuseEffects, s.E, s.D);
   ToneOffsets specularThresholds = hdsToneOffsets(uToon.specularEffects, s.E, s.D);
+#else
+  // Without edge or detail offsets the thresholds are the ramp's own: skip 2 × 8 tones of
+  // sqrt/sin per pixel.
+  ToneOffsets diffuseThresholds = hdsZeroToneOffsets();
+  ToneOffsets specularThresholds = diffuseThresholds;
+#endif
   ToonAccum accum = hdsToonAccumBegin();
   for (int i = 0; i < uLightCount; ++i) {
     ToonLightResult r = hdsToonLight(uToon, s, uLights[i], diffuseThresholds, specularThresholds);

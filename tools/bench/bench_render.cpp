@@ -4,9 +4,13 @@
 //   bare Lambert shader over the same geometry (target: cel ≤ 1.3× Lambert);
 // - DemoLightOnlyFrame: a frame in which only the key light changed (target: ≥ 3× cheaper than
 //   the first frame).
+// - DemoCelVsLambert: cel and Lambert frames alternated in one loop (so machine load hits both
+//   alike), reporting the median shading-pass and whole-frame ms of each and their ratios.
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -58,12 +62,15 @@ struct Frame {
   SceneDelegate sceneDelegate;
   RenderIndex index;
   explicit Frame(const Stage& stage) : sceneDelegate(stage, diag), index(sceneDelegate) { index.Populate(); }
-  bool Render(RenderDelegate& rd, double time, const RenderRequest& request) {
+  bool Render(RenderDelegate& rd, double time, const RenderRequest& request,
+              FrameStats* out = nullptr) {
     FrameStats stats;
     RenderResult result;
     index.SetTime(time);
     index.Sync(-1, stats);
-    return rd.Render(index, sceneDelegate, request, stats, &result, diag);
+    const bool ok = rd.Render(index, sceneDelegate, request, stats, &result, diag);
+    if (out) *out = stats;
+    return ok;
   }
 };
 
@@ -108,10 +115,46 @@ void DemoLightOnlyFrame(benchmark::State& state) {
   }
 }
 
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double PhaseMs(const FrameStats& s, const std::string& phase) {
+  for (const auto& [name, ms] : s.ms)
+    if (name == phase) return ms;
+  return 0.0;
+}
+
+void DemoCelVsLambert(benchmark::State& state) {
+  BenchScene& scene = BenchScene::Get();
+  if (!scene.Ok(state)) return;
+  Frame frame(*scene.stage);
+  const double start = scene.stage->timeRange().startTimeCode;
+  frame.Render(*scene.renderDelegate, start, Request(false));
+  frame.Render(*scene.renderDelegate, start, Request(true));
+  std::vector<double> celPass, lambertPass, celFrame, lambertFrame;
+  for (auto _ : state) {
+    for (bool lambert : {false, true}) {
+      FrameStats stats;
+      frame.Render(*scene.renderDelegate, start, Request(lambert), &stats);
+      (lambert ? lambertPass : celPass).push_back(PhaseMs(stats, lambert ? "lambert" : "shade"));
+      (lambert ? lambertFrame : celFrame).push_back(stats.TotalMs());
+    }
+  }
+  state.counters["cel_pass_ms"] = Median(celPass);
+  state.counters["lambert_pass_ms"] = Median(lambertPass);
+  state.counters["pass_ratio"] = Median(celPass) / std::max(1e-9, Median(lambertPass));
+  state.counters["cel_frame_ms"] = Median(celFrame);
+  state.counters["lambert_frame_ms"] = Median(lambertFrame);
+  state.counters["frame_ratio"] = Median(celFrame) / std::max(1e-9, Median(lambertFrame));
+}
+
 BENCHMARK(DemoFirstFrame)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(DemoCelFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DemoLambertFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(DemoLightOnlyFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(DemoCelVsLambert)->Unit(benchmark::kMillisecond)->Iterations(9);
 
 }  // namespace
 }  // namespace hds

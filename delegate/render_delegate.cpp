@@ -283,6 +283,7 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
   result->position.clear();
   result->depth.clear();
   result->id.clear();
+  result->edgeDistance.clear();  // refilled only when this frame's field is per output pixel
   if (frame.aovs) {
     std::vector<float> normal, position, id;
     if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &normal, error) ||

@@ -2,6 +2,7 @@
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DHDS_FUZZ=ON
 #   cmake --build build-fuzz --target fuzz_usda
 #   build-fuzz/bin/fuzz_usda -max_total_time=60 tests/fuzz/corpus_usda
+# tools/fuzz.sh SECONDS does all of it for both targets (CI runs it for a minute each).
 if(HDS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "HDS_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
@@ -16,4 +17,12 @@ if(HDS_FUZZ)
   target_compile_options(fuzz_usda PRIVATE ${HDS_FUZZ_FLAGS})
   target_link_options(fuzz_usda PRIVATE ${HDS_FUZZ_FLAGS})
   target_link_libraries(fuzz_usda PRIVATE glm::glm)
+
+  file(GLOB HDS_GLTF_SOURCES ${CMAKE_SOURCE_DIR}/schemas/gltf_*.cpp)
+  add_executable(fuzz_gltf fuzz_gltf.cpp ${HDS_GLTF_SOURCES}
+    ${CMAKE_SOURCE_DIR}/schemas/usda_types.cpp ${CMAKE_SOURCE_DIR}/schemas/value.cpp ${CMAKE_SOURCE_DIR}/schemas/layer.cpp
+    ${CMAKE_SOURCE_DIR}/schemas/diagnostics.cpp)
+  target_compile_options(fuzz_gltf PRIVATE ${HDS_FUZZ_FLAGS})
+  target_link_options(fuzz_gltf PRIVATE ${HDS_FUZZ_FLAGS})
+  target_link_libraries(fuzz_gltf PRIVATE glm::glm TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 endif()

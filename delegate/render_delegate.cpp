@@ -108,14 +108,16 @@ void RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
 }
 
 const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRole role,
-                                             Diagnostics& diag, FrameStats& stats) {
+                                             Diagnostics& diag, FrameStats& stats, GpuFilter filter,
+                                             bool repeat) {
   if (path.empty()) return nullptr;
-  const std::string key = (role == TextureRole::Color ? "color:" : "data:") + path;
+  const std::string key = (role == TextureRole::Color ? "color:" : "data:") +
+                          std::to_string(int(filter)) + (repeat ? "r:" : "c:") + path;
   auto it = textures_.find(key);
   if (it != textures_.end()) return it->second.get();
   std::unique_ptr<GpuTexture>& slot = textures_[key];
   if (std::optional<Texture> texture = Texture::Load(path, role, diag)) {
-    slot = std::make_unique<GpuTexture>(*texture);
+    slot = std::make_unique<GpuTexture>(*texture, filter, repeat);
     stats.uploadedBytes += slot->bytes();
   }
   return slot.get();  // null (and kept null) for a texture that failed to load
@@ -182,10 +184,14 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   const GpuTexture* stroke = nullptr;
   if (material.IsLitSphere()) {
     const LitSphereMaterial& ls = material.material().litSphere;
-    diffuse = TextureFor(ls.diffuseMap, TextureRole::Color, diag, stats);
+    // Bilinear, level 0, as ShadeLitSpherePixel samples: the map coordinates jump across a few
+    // pixels near N = -L and at silhouettes, where mip levels would blur the painted map.
+    diffuse =
+        TextureFor(ls.diffuseMap, TextureRole::Color, diag, stats, GpuFilter::Bilinear, false);
     if (!diffuse) return BindMaterial(index, index.MaterialFor(""), frame, diag, stats, error);
-    specular = TextureFor(ls.specularMap, TextureRole::Color, diag, stats);
-    stroke = TextureFor(ls.strokeFile, TextureRole::Data, diag, stats);
+    specular =
+        TextureFor(ls.specularMap, TextureRole::Color, diag, stats, GpuFilter::Bilinear, false);
+    stroke = TextureFor(ls.strokeFile, TextureRole::Data, diag, stats, GpuFilter::Bilinear, true);
     if (specular) defines.push_back("HDS_SPECULAR_MAP");
     if (stroke) defines.push_back("HDS_STROKES");
   } else {

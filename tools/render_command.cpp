@@ -5,10 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "delegate/frame_spec.h"
 #include "delegate/image_writer.h"
@@ -59,11 +58,15 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o) {
   ArgReader args(argc, argv, "render");
   while (args.Next()) {
     const std::string& a = args.flag();
-    if (a == "-o" || a == "--output") { if (!args.Value(&o->output)) return false; }
-    else if (a == "--frames") { if (!args.Value(&o->frames)) return false; }
-    else if (a == "--camera") { if (!args.Value(&o->camera)) return false; }
-    else if (a == "--stats") { if (!args.Value(&o->statsFile)) return false; }
-    else if (a == "--res") {
+    if (a == "-o" || a == "--output") {
+      if (!args.Value(&o->output)) return false;
+    } else if (a == "--frames") {
+      if (!args.Value(&o->frames)) return false;
+    } else if (a == "--camera") {
+      if (!args.Value(&o->camera)) return false;
+    } else if (a == "--stats") {
+      if (!args.Value(&o->statsFile)) return false;
+    } else if (a == "--res") {
       std::string v;
       if (!args.Value(&v)) return false;
       int w = 0, h = 0;
@@ -88,15 +91,21 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o) {
     } else if (a == "--edge-method") {
       std::string v;
       if (!args.Value(&v)) return false;
-      if (v == "exact") o->request.edgeMethod = EdgeFieldMethod::Exact;
-      else if (v == "sparse") o->request.edgeMethod = EdgeFieldMethod::Sparse;
-      else return args.Fail("--edge-method expects exact or sparse, got '" + v + "'");
+      if (v == "exact")
+        o->request.edgeMethod = EdgeFieldMethod::Exact;
+      else if (v == "sparse")
+        o->request.edgeMethod = EdgeFieldMethod::Sparse;
+      else
+        return args.Fail("--edge-method expects exact or sparse, got '" + v + "'");
     } else if (a == "--precision") {
       std::string v;
       if (!args.Value(&v)) return false;
-      if (v == "float") o->request.precision = ColorPrecision::Float32;
-      else if (v == "half") o->request.precision = ColorPrecision::Float16;
-      else return args.Fail("--precision expects float or half, got '" + v + "'");
+      if (v == "float")
+        o->request.precision = ColorPrecision::Float32;
+      else if (v == "half")
+        o->request.precision = ColorPrecision::Float16;
+      else
+        return args.Fail("--precision expects float or half, got '" + v + "'");
     } else if (a == "--egl-info") {
       o->eglInfo = true;
     } else if (a == "-h" || a == "--help") {
@@ -122,7 +131,8 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o) {
   return true;
 }
 
-ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>& aovs, double frame) {
+ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>& aovs,
+                          double frame) {
   ImageLayers layers;
   layers.width = r.width;
   layers.height = r.height;
@@ -233,7 +243,8 @@ int RunRender(int argc, char** argv) {
     stats.AddTime("sync", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
 
     RenderResult result;
-    const bool rendered = renderDelegate->Render(index, sceneDelegate, o.request, stats, &result, frameDiag);
+    const bool rendered =
+        renderDelegate->Render(index, sceneDelegate, o.request, stats, &result, frameDiag);
     // New diagnostics of this frame go out as they happen.
     for (; reported < frameDiag.All().size(); ++reported)
       std::fprintf(stderr, "%s\n", frameDiag.All()[reported].Format().c_str());

@@ -1,8 +1,8 @@
 // Change tracking: a frame does only the work its changes call for. A light that moves
 // re-shades without re-refining; a deforming mesh is re-evaluated every frame but refined once.
-#include <algorithm>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "render_fixture.h"
 #include "stage_snippets.h"
@@ -22,8 +22,9 @@ std::string Stage(bool deforming) {
   std::string s =
       "#usda 1.0\n(\n  startTimeCode = 1\n  endTimeCode = 10\n)\n"
       "def Xform \"World\" {\n"
-      "def Mesh \"Static\" {\n" + std::string(kCube) +
-      "  point3f[] points = " + kCubePoints + "\n"
+      "def Mesh \"Static\" {\n" +
+      std::string(kCube) + "  point3f[] points = " + kCubePoints +
+      "\n"
       "  double3 xformOp:translate = (-0.8, 0, 0)\n"
       "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n"
       "  rel material:binding = </World/Looks/Toon>\n}\n";
@@ -39,7 +40,8 @@ std::string Stage(bool deforming) {
        "def DistantLight \"Key\" {\n"
        "  float xformOp:rotateY.timeSamples = { 1: 20, 10: 160 }\n"
        "  uniform token[] xformOpOrder = [\"xformOp:rotateY\"]\n}\n"
-       "def Scope \"Looks\" {\n" + TwoToneMaterial("Toon") + "}\n}\n";
+       "def Scope \"Looks\" {\n" +
+       TwoToneMaterial("Toon") + "}\n}\n";
   return s;
 }
 

@@ -1,9 +1,9 @@
 #include "render_fixture.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "schemas/usda_parser.h"
 
@@ -64,7 +64,8 @@ std::string UvSphereMesh(const std::string& name, int slices, int stacks, double
       const double phi = 2.0 * M_PI * i / slices;
       const double x = std::sin(theta) * std::cos(phi), y = std::cos(theta),
                    z = std::sin(theta) * std::sin(phi);
-      points << (i || j ? ", " : "") << "(" << radius * x << ", " << radius * y << ", " << radius * z << ")";
+      points << (i || j ? ", " : "") << "(" << radius * x << ", " << radius * y << ", "
+             << radius * z << ")";
       normals << (i || j ? ", " : "") << "(" << x << ", " << y << ", " << z << ")";
     }
   }

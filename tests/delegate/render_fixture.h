@@ -2,11 +2,10 @@
 // Renders stages for tests through the real delegate on the EGL device (llvmpipe in CI): one
 // context per test binary, a fresh scene/render index per stage.
 
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "delegate/render_delegate.h"
 #include "delegate/render_index.h"
@@ -31,7 +30,8 @@ class StageRender {
   static std::unique_ptr<StageRender> FromFile(const std::string& path, Diagnostics& diag);
 
   // Sets the time, syncs and renders. `levelOverride` < 0 uses the settings' level.
-  bool Render(double frame, const RenderRequest& request, RenderedFrame* out, int levelOverride = -1);
+  bool Render(double frame, const RenderRequest& request, RenderedFrame* out,
+              int levelOverride = -1);
   Diagnostics& diagnostics() { return frameDiag_; }
   double startTime() const { return stage_->timeRange().startTimeCode; }
   RenderIndex& index() { return *index_; }

@@ -15,9 +15,10 @@ int Covered(const RenderResult& r) {
 }
 
 TEST(RenderRobustness, UnknownMaterialFallsBackWithOneWarning) {
-  const std::string usda = "#usda 1.0\ndef Xform \"World\" {\n" +
-                           UvSphereMesh("Ball", 32, 16, 1.0, "  rel material:binding = </World/Looks/Missing>\n") +
-                           OrthoCamera(2.4) + "def DistantLight \"Key\" {}\n}\n";
+  const std::string usda =
+      "#usda 1.0\ndef Xform \"World\" {\n" +
+      UvSphereMesh("Ball", 32, 16, 1.0, "  rel material:binding = </World/Looks/Missing>\n") +
+      OrthoCamera(2.4) + "def DistantLight \"Key\" {}\n}\n";
   Diagnostics diag;
   auto stage = StageRender::FromText(usda, diag);
   ASSERT_TRUE(stage);
@@ -50,7 +51,8 @@ TEST(RenderRobustness, BadTopologyIsReportedAndSkippedWhileTheRestRenders) {
   EXPECT_GT(Covered(f.result), 200);
   bool named = false;
   for (const Diagnostic& d : stage->diagnostics().Errors())
-    named |= d.where.prim == "/World/Broken" || d.message.find("/World/Broken") != std::string::npos;
+    named |=
+        d.where.prim == "/World/Broken" || d.message.find("/World/Broken") != std::string::npos;
   EXPECT_TRUE(named) << "the broken mesh is reported by path";
 }
 

@@ -1,9 +1,9 @@
 // Subdivision in the render: a Catmull-Clark cube cage converges to its limit surface as the
 // level rises (measured on the rendered silhouette against OpenSubdiv's limit evaluation), and
 // infinitely sharp creases keep the cube's edges where the cage has them.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "delegate/mesh_refiner.h"
 #include "render_fixture.h"
@@ -24,8 +24,8 @@ const char* kCubeTopology =
 
 std::string CubeStage(const std::string& creases) {
   return "#usda 1.0\ndef Xform \"World\" {\ndef Mesh \"Cube\" {\n"
-         "  uniform token subdivisionScheme = \"catmullClark\"\n" + std::string(kCubeTopology) +
-         creases + "}\n" + OrthoCamera(kViewWidth) +
+         "  uniform token subdivisionScheme = \"catmullClark\"\n" +
+         std::string(kCubeTopology) + creases + "}\n" + OrthoCamera(kViewWidth) +
          "def DistantLight \"Key\" {}\n}\n";
 }
 
@@ -42,7 +42,8 @@ double LimitHalfWidth() {
   MeshTopology topo;
   topo.faceVertexCounts = {4, 4, 4, 4, 4, 4};
   topo.faceVertexIndices = {0, 1, 3, 2, 2, 3, 5, 4, 4, 5, 7, 6, 6, 7, 1, 0, 1, 7, 5, 3, 6, 0, 2, 4};
-  const float cage[] = {-1, -1, 1, 1, -1, 1, -1, 1, 1, 1, 1, 1, -1, 1, -1, 1, 1, -1, -1, -1, -1, 1, -1, -1};
+  const float cage[] = {-1, -1, 1,  1, -1, 1,  -1, 1,  1,  1, 1,  1,
+                        -1, 1,  -1, 1, 1,  -1, -1, -1, -1, 1, -1, -1};
   RefinerInput in;
   in.topology = topo;
   in.level = 6;
@@ -82,7 +83,8 @@ TEST(SubdivisionRender, SilhouetteConvergesToTheLimitSurface) {
 TEST(SubdivisionRender, InfinitelySharpCreasesKeepTheCubeEdges) {
   // All twelve edges of the cage at sharpness 10 (infinitely sharp).
   const std::string creases =
-      "  int[] creaseIndices = [0, 1, 1, 3, 3, 2, 2, 0, 4, 5, 5, 7, 7, 6, 6, 4, 0, 6, 1, 7, 2, 4, 3, 5]\n"
+      "  int[] creaseIndices = [0, 1, 1, 3, 3, 2, 2, 0, 4, 5, 5, 7, 7, 6, 6, 4, 0, 6, 1, 7, 2, 4, "
+      "3, 5]\n"
       "  int[] creaseLengths = [2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2]\n"
       "  float[] creaseSharpnesses = [10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10]\n";
   Diagnostics diag;

@@ -1,9 +1,9 @@
 // A unit sphere under a distant light with a two-tone constant ramp: the rendered lit/unlit
 // boundary is the analytic terminator, only the two ramp colors appear, and the terminator
 // follows the light over time.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "render_fixture.h"
 #include "stage_snippets.h"
@@ -26,7 +26,8 @@ std::string SphereStage() {
          "  float xformOp:rotateY.timeSamples = { 1: 90, 2: 120 }\n"
          "  uniform token[] xformOpOrder = [\"xformOp:rotateY\"]\n"
          "}\n"
-         "def Scope \"Looks\" {\n" + TwoToneMaterial("Toon") + "}\n}\n";
+         "def Scope \"Looks\" {\n" +
+         TwoToneMaterial("Toon") + "}\n}\n";
 }
 
 double PixelCenterX(int column) { return -kViewWidth / 2 + (column + 0.5) * kViewWidth / kRes; }
@@ -98,8 +99,8 @@ TEST_F(TerminatorTest, OnlyTheTwoRampColorsAppearOnTheSphere) {
       } else if (Near(c, kLightTone)) {
         ++light;
       } else {
-        ADD_FAILURE() << "pixel " << col << "," << row << " is neither tone: " << c.r << " "
-                      << c.g << " " << c.b;
+        ADD_FAILURE() << "pixel " << col << "," << row << " is neither tone: " << c.r << " " << c.g
+                      << " " << c.b;
         return;
       }
     }

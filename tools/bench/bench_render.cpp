@@ -61,7 +61,9 @@ struct Frame {
   Diagnostics diag;
   SceneDelegate sceneDelegate;
   RenderIndex index;
-  explicit Frame(const Stage& stage) : sceneDelegate(stage, diag), index(sceneDelegate) { index.Populate(); }
+  explicit Frame(const Stage& stage) : sceneDelegate(stage, diag), index(sceneDelegate) {
+    index.Populate();
+  }
   bool Render(RenderDelegate& rd, double time, const RenderRequest& request,
               FrameStats* out = nullptr) {
     FrameStats stats;
@@ -87,7 +89,8 @@ void DemoFirstFrame(benchmark::State& state) {
   const double start = scene.stage->timeRange().startTimeCode;
   for (auto _ : state) {
     Frame frame(*scene.stage);
-    if (!frame.Render(*scene.renderDelegate, start, Request(false))) state.SkipWithError("render failed");
+    if (!frame.Render(*scene.renderDelegate, start, Request(false)))
+      state.SkipWithError("render failed");
   }
 }
 

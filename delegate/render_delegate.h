@@ -41,8 +41,11 @@ class RenderDelegate {
   struct FrameSetup;
 
   void UploadMeshes(const RenderIndex& index, FrameStats& stats);
+  // The GPU copy of a texture, sampled as the CPU reference does (shading/reference_shader.h):
+  // `filter` and `repeat` (else clamp to edge) are part of the cache key.
   const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
-                               FrameStats& stats);
+                               FrameStats& stats, GpuFilter filter = GpuFilter::Trilinear,
+                               bool repeat = true);
   bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, std::string* error);
   // Picks and binds the shading program of `material` for this frame (variant, textures,
   // material and light uniforms); null with `error` when it cannot be built.

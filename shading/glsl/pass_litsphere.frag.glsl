@@ -54,7 +54,9 @@ void main() {
 
   LayerBlend blend = hdsLayerBlendBegin();
   for (int i = 0; i < uLightCount; ++i) {
-    vec3 L = hdsShadingLightVector(uLights[i], vPosition, N);
+    // The plain light vector, as ShadeLitSpherePixel: straight lighting (Eq. 5.3) belongs to the
+    // toon ramps, the lit sphere's own light frame is built from L itself.
+    vec3 L = hdsLightVector(uLights[i], vPosition, N);
     LitSphereCoords c = hdsLitSphereCoords(uLitSphere, N, V, L, uCameraAxes[0], uCameraAxes[1],
                                            uCameraAxes[2], T, B, h);
     vec4 diffuse = texture(uDiffuseMap, c.diffuseSt);

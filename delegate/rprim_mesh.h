@@ -65,7 +65,9 @@ class MeshPrim {
   MeshDrawData draw_;
   std::vector<int> triangleMaterial_;  // per refiner triangle: index into materialPaths_
   std::vector<std::string> materialPaths_;
-  uint32_t changed_ = 0;
+  // Nothing uploaded yet: every attribute counts as changed, so a GPU mesh the delegate kept
+  // under the same path from an earlier render index is rewritten whole (absent ones disabled).
+  uint32_t changed_ = ~0u;
   glm::vec3 boundsMin_ = glm::vec3(0), boundsMax_ = glm::vec3(0);
 };
 

@@ -1,5 +1,7 @@
 #include "delegate/render_index.h"
 
+#include <chrono>
+
 #include "schemas/light.h"
 
 namespace hds {
@@ -41,6 +43,7 @@ void RenderIndex::SetTime(double time) {
 }
 
 void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
+  const auto start = std::chrono::steady_clock::now();
   if (!settingsSynced_) {
     settings_ = delegate_.GetRenderSettings();
     settingsSynced_ = true;
@@ -73,6 +76,8 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
     mesh->Sync(delegate_, level, &bits, stats);
     tracker_.Clean(path, Dirty::AllDirty);
   }
+  stats.AddTime("sync", std::chrono::duration<double, std::milli>(
+                            std::chrono::steady_clock::now() - start).count());
 }
 
 const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {

@@ -28,6 +28,7 @@ class RenderIndex {
   // Moves to `time`: marks only the time-varying bits of each prim dirty.
   void SetTime(double time);
   // Syncs every dirty prim; `levelOverride` >= 0 replaces the settings' subdivision level.
+  // Records its time as the "sync" phase of `stats`.
   void Sync(int levelOverride, FrameStats& stats);
 
   ChangeTracker& changeTracker() { return tracker_; }

@@ -237,10 +237,8 @@ int RunRender(int argc, char** argv) {
     using Clock = std::chrono::steady_clock;
     FrameStats stats;
     stats.frame = frame;
-    auto start = Clock::now();
     index.SetTime(frame);
     index.Sync(o.subdiv, stats);
-    stats.AddTime("sync", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
 
     RenderResult result;
     const bool rendered =
@@ -250,7 +248,7 @@ int RunRender(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", frameDiag.All()[reported].Format().c_str());
     if (!rendered) return 1;
 
-    start = Clock::now();
+    const auto start = Clock::now();
     const std::string path = pattern.PathForFrame(frame);
     if (!WriteImage(path, ToImageLayers(result, o.aovs, frame), &error))
       return ReportError("render", error);

@@ -1,11 +1,9 @@
-// Rendering benchmarks on the demo stage at 1920×1080, measured side by side in one run:
-// - DemoFirstFrame: a fresh render index's first frame (refinement, stencils, uploads, shading);
-// - DemoCelFrame / DemoLambertFrame: the same steady frame with full cel shading and with a
-//   bare Lambert shader over the same geometry (target: cel ≤ 1.3× Lambert);
-// - DemoLightOnlyFrame: a frame in which only the key light changed (target: ≥ 3× cheaper than
-//   the first frame).
-// - DemoCelVsLambert: cel and Lambert frames alternated in one loop (so machine load hits both
-//   alike), reporting the median shading-pass and whole-frame ms of each and their ratios.
+// Rendering benchmarks on the demo stage at 1920×1080, each pair measured side by side in one
+// loop (so machine load hits both alike), reporting medians (ms, from FrameStats) and ratios:
+// - DemoFirstVsLightOnly: a fresh render index's first frame (refinement, uploads, shader
+//   compiles) against a frame in which only the lights changed (target: ratio ≥ 3);
+// - DemoCelVsLambert: the steady frame with full cel shading against a bare Lambert shader
+//   over the same geometry (target: cel ≤ 1.3× Lambert).
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
 
@@ -83,41 +81,6 @@ RenderRequest Request(bool lambert) {
   return r;
 }
 
-void DemoFirstFrame(benchmark::State& state) {
-  BenchScene& scene = BenchScene::Get();
-  if (!scene.Ok(state)) return;
-  const double start = scene.stage->timeRange().startTimeCode;
-  for (auto _ : state) {
-    Frame frame(*scene.stage);
-    if (!frame.Render(*scene.renderDelegate, start, Request(false)))
-      state.SkipWithError("render failed");
-  }
-}
-
-void SteadyFrame(benchmark::State& state, bool lambert) {
-  BenchScene& scene = BenchScene::Get();
-  if (!scene.Ok(state)) return;
-  Frame frame(*scene.stage);
-  const double start = scene.stage->timeRange().startTimeCode;
-  frame.Render(*scene.renderDelegate, start, Request(lambert));
-  for (auto _ : state) frame.Render(*scene.renderDelegate, start, Request(lambert));
-}
-void DemoCelFrame(benchmark::State& state) { SteadyFrame(state, false); }
-void DemoLambertFrame(benchmark::State& state) { SteadyFrame(state, true); }
-
-void DemoLightOnlyFrame(benchmark::State& state) {
-  BenchScene& scene = BenchScene::Get();
-  if (!scene.Ok(state)) return;
-  Frame frame(*scene.stage);
-  const double start = scene.stage->timeRange().startTimeCode;
-  frame.Render(*scene.renderDelegate, start, Request(false));
-  for (auto _ : state) {
-    for (const auto& [path, light] : frame.index.lights())
-      frame.index.changeTracker().MarkDirty(path, Dirty::Params);
-    frame.Render(*scene.renderDelegate, start, Request(false));
-  }
-}
-
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -153,10 +116,34 @@ void DemoCelVsLambert(benchmark::State& state) {
   state.counters["frame_ratio"] = Median(celFrame) / std::max(1e-9, Median(lambertFrame));
 }
 
-BENCHMARK(DemoFirstFrame)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(DemoCelFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(DemoLambertFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(DemoLightOnlyFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Per iteration a fresh render index renders its first frame (refinement, uploads), then a
+// frame in which only the lights changed.
+void DemoFirstVsLightOnly(benchmark::State& state) {
+  BenchScene& scene = BenchScene::Get();
+  if (!scene.Ok(state)) return;
+  const double start = scene.stage->timeRange().startTimeCode;
+  std::vector<double> first, lightOnly, firstPrep, lightOnlyPrep;
+  for (auto _ : state) {
+    Frame frame(*scene.stage);
+    FrameStats stats;
+    frame.Render(*scene.renderDelegate, start, Request(false), &stats);
+    first.push_back(stats.TotalMs());
+    firstPrep.push_back(PhaseMs(stats, "sync") + PhaseMs(stats, "upload"));
+    for (const auto& [path, light] : frame.index.lights())
+      frame.index.changeTracker().MarkDirty(path, Dirty::Params);
+    frame.Render(*scene.renderDelegate, start, Request(false), &stats);
+    lightOnly.push_back(stats.TotalMs());
+    lightOnlyPrep.push_back(PhaseMs(stats, "sync") + PhaseMs(stats, "upload"));
+  }
+  state.counters["first_frame_ms"] = Median(first);
+  state.counters["light_only_ms"] = Median(lightOnly);
+  state.counters["ratio"] = Median(first) / std::max(1e-9, Median(lightOnly));
+  // What change tracking saves: the scene work before drawing (sync + upload).
+  state.counters["first_sync_upload_ms"] = Median(firstPrep);
+  state.counters["light_only_sync_upload_ms"] = Median(lightOnlyPrep);
+}
+
+BENCHMARK(DemoFirstVsLightOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(DemoCelVsLambert)->Unit(benchmark::kMillisecond)->Iterations(9);
 
 }  // namespace

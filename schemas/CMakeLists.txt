@@ -8,7 +8,7 @@ file(GLOB HDS_SCHEMA_USDA_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 set(HDS_SCHEMA_EMBED ${CMAKE_CURRENT_BINARY_DIR}/schema_files_embedded.cpp)
 add_custom_command(OUTPUT ${HDS_SCHEMA_EMBED}
   COMMAND ${CMAKE_COMMAND} -DOUT=${HDS_SCHEMA_EMBED} "-DFILES=${HDS_SCHEMA_USDA_FILES}"
-          -DFUNCTION=EmbeddedSchemaFiles -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
-  DEPENDS ${HDS_SCHEMA_USDA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+          -DFUNCTION=EmbeddedSchemaFiles -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${HDS_SCHEMA_USDA_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding schema definitions" VERBATIM)
 target_sources(hds_schemas PRIVATE ${HDS_SCHEMA_EMBED})

@@ -9,7 +9,7 @@ set(HDS_GLSL_EMBED ${CMAKE_CURRENT_BINARY_DIR}/glsl_embedded.cpp)
 string(REPLACE ";" "$<SEMICOLON>" HDS_GLSL_FILES_ARG "${HDS_GLSL_FILES}")
 add_custom_command(OUTPUT ${HDS_GLSL_EMBED}
   COMMAND ${CMAKE_COMMAND} -DOUT=${HDS_GLSL_EMBED} "-DFILES=${HDS_GLSL_FILES_ARG}"
-          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+          -DFUNCTION=EmbeddedGlslFiles -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
   VERBATIM
   DEPENDS ${HDS_GLSL_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "Embedding GLSL sources")

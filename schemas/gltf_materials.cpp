@@ -185,8 +185,10 @@ void BuildMaterials(BuildContext& ctx, PrimSpec* scope, const std::string& scope
     AddAttribute(tex, "inputs:wrapT", "token", TokenValue(WrapToken(wrapT)));
     AddAttribute(tex, "outputs:rgb", "float3", std::nullopt);
     AddAttribute(tex, "outputs:a", "float", std::nullopt);
-    AddConnection(&surface->properties.front(),  // inputs:diffuseColor
-                  path + "/BaseColorTexture.outputs:rgb");
+    // By name: AddShader authored info:id first, so the input is not the first property.
+    for (PropertySpec& input : surface->properties)
+      if (input.name == "inputs:diffuseColor")
+        AddConnection(&input, path + "/BaseColorTexture.outputs:rgb");
   }
 }
 

@@ -191,7 +191,10 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
     if (!diffuse) return BindMaterial(index, index.MaterialFor(""), frame, diag, stats, error);
     specular =
         TextureFor(ls.specularMap, TextureRole::Color, diag, stats, GpuFilter::Bilinear, false);
-    stroke = TextureFor(ls.strokeFile, TextureRole::Data, diag, stats, GpuFilter::Bilinear, true);
+    // Strokes keep their mip chain: st is smooth, so the level is too, and minified hatching
+    // fades to 0.5 (no offset) instead of aliasing; where the stroke map is magnified this is
+    // the reference's bilinear lookup.
+    stroke = TextureFor(ls.strokeFile, TextureRole::Data, diag, stats, GpuFilter::Trilinear, true);
     if (specular) defines.push_back("HDS_SPECULAR_MAP");
     if (stroke) defines.push_back("HDS_STROKES");
   } else {

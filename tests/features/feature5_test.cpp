@@ -441,12 +441,14 @@ BandCheck CheckBands(const RenderResult& r, double betaW, double w, double toler
             << "band pixel (" << x << ", " << y << ") too far from the face's edge, I = " << I;
       } else {
         if (d[i] > expected + tolerance) ++out.interiorPixels;
-        if (!coverage && d[i] > expected + tolerance)
+        if (!coverage && d[i] > expected + tolerance) {
           EXPECT_TRUE(IsTone(c, own, 0.0f)) << "interior (" << x << ", " << y << ") not exact";
+        }
         // Supersampled pixels on the face's rim blend with the neighbour or the background.
-        if (complete && !(coverage && d[i] < 1.0))
+        if (complete && !(coverage && d[i] < 1.0)) {
           EXPECT_GE(d[i], expected - tolerance) << "gap in the band at (" << x << ", " << y
                                                 << "), I = " << I << ", band " << expected;
+        }
       }
     }
   }

@@ -19,7 +19,8 @@ namespace hds {
 class EdgeFieldPass {
  public:
   // geometry: RGBA32F (view normal, view depth); material: R32F (id, -1 = background).
-  // Leaves d_E (R32F, pixels; widthPixels + 1 where nothing is in reach) in distance().
+  // Leaves d_E (R32F, pixels; widthPixels + 1 where nothing is in reach) in distance(). The
+  // sparse method skips background pixels (no material reads d_E there): widthPixels + 1.
   // Returns false with `error` when a program fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
            int width, int height, float widthPixels, const EdgeFieldSettings& settings,

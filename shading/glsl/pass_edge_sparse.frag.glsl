@@ -16,8 +16,13 @@ void main() {
   ivec2 size = textureSize(uGeometry, 0);
   vec4 g = texelFetch(uGeometry, p, 0);
   float m = texelFetch(uMaterial, p, 0).r;
-  float depthA = g.w > 0.0f ? g.w : 1.0e30f;
   float nearest = uWidthPixels + 1.0f;
+  // Only drawn pixels read d_E: background pixels take no samples (most of a frame).
+  if (m < 0.0f) {
+    oDistance = nearest;
+    return;
+  }
+  float depthA = g.w > 0.0f ? g.w : 1.0e30f;
   const float goldenAngle = 2.39996323f;
   for (int i = 0; i < uSamples; ++i) {
     // Radii sqrt-spaced from 1 pixel to the width: uniform area density.

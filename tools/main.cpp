@@ -15,7 +15,8 @@ const char* kUsage =
     "  inspect STAGE         print the composed prim tree, materials, animation, warnings\n"
     "  paint STAGE ...       apply lighting-offset brush strokes, write an offsets layer\n"
     "  bench [FLAGS]         run the benchmarks (Google Benchmark flags, e.g.\n"
-    "                        --benchmark_filter=Render)\n";
+    "                        --benchmark_filter=Render)\n"
+    "  bench accuracy [...]  error vs time of every quality knob (docs/accuracy.md)\n";
 
 }  // namespace
 

@@ -1,0 +1,100 @@
+// `hdstylized bench accuracy --quick --out DIR` as CI runs it: exit 0, a CSV + PNG per knob,
+// accuracy.json and accuracy.md that parse, and numbers that behave (the exact GPU edge
+// field matches the CPU brute force; more samples and levels lower the error).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBinary = std::string(HDS_BINARY_DIR) + "/bin/hdstylized";
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double Cell(const nlohmann::json& knob, size_t row, const std::string& column) {
+  const auto& columns = knob["columns"];
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == column) return knob["rows"][row][i].get<double>();
+  ADD_FAILURE() << "no column " << column << " in " << knob["id"];
+  return 0;
+}
+
+TEST(BenchAccuracy, QuickRunWritesParsableReport) {
+  const fs::path out = fs::temp_directory_path() / ("hds_accuracy_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string cmd =
+      kBinary + " bench accuracy --quick --res 192x108 --out " + out.string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  ASSERT_EQ(pclose(pipe), 0) << output;
+
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(out / "accuracy.json"));
+  EXPECT_EQ(j["resolution"], nlohmann::json({192, 108}));
+  EXPECT_TRUE(j["quick"].get<bool>());
+  EXPECT_FALSE(j["machine"]["renderer"].get<std::string>().empty());
+  const std::string md = ReadFile(out / "accuracy.md");
+  EXPECT_NE(md.find(j["machine"]["renderer"].get<std::string>()), std::string::npos);
+  EXPECT_NE(md.find("192x108"), std::string::npos);
+  EXPECT_NE(md.find("(default)"), std::string::npos);
+
+  std::map<std::string, nlohmann::json> knobs;
+  for (const auto& k : j["knobs"]) knobs[k["id"].get<std::string>()] = k;
+  for (const char* id : {"subdivision", "supersample", "edge_field", "precision"}) {
+    ASSERT_TRUE(knobs.count(id)) << id;
+    const auto& k = knobs[id];
+    EXPECT_GE(k["rows"].size(), 2u) << id;
+    EXPECT_EQ(k["rows"].size(), k["settings"].size()) << id;
+    const std::string png = ReadFile(out / (std::string(id) + ".png"));
+    EXPECT_EQ(png.substr(0, 4), "\x89PNG") << id;
+    const std::string csv = ReadFile(out / (std::string(id) + ".csv"));
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), long(k["rows"].size()) + 1) << csv;
+    EXPECT_NE(md.find("](" + std::string(id) + ".png)"), std::string::npos) << id;
+    for (size_t r = 0; r < k["rows"].size(); ++r)
+      EXPECT_GT(Cell(k, r, k["time_column"].get<std::string>()), 0.0) << id << " row " << r;
+  }
+  // Subdivision: the cage is farther from its limit than level 1, and so is its silhouette.
+  const auto& sub = knobs["subdivision"];
+  EXPECT_GT(Cell(sub, 0, "limit_max"), 2 * Cell(sub, 1, "limit_max"));
+  EXPECT_GT(Cell(sub, 0, "silhouette_px"), Cell(sub, 1, "silhouette_px"));
+  EXPECT_LT(Cell(sub, 0, "draw_mb"), Cell(sub, 1, "draw_mb"));
+  // Supersampling: 2×2 is closer to the reference near boundaries than 1×1.
+  const auto& ss = knobs["supersample"];
+  EXPECT_GT(Cell(ss, 0, "boundary_mean_abs"), Cell(ss, 1, "boundary_mean_abs"));
+  EXPECT_GT(Cell(ss, 0, "boundary_pixels"), 0.0);
+  // Edge field: the exact GPU transform equals the CPU brute force of its own seeds.
+  const auto& edge = knobs["edge_field"];
+  EXPECT_EQ(edge["settings"][0], "exact");
+  EXPECT_LT(Cell(edge, 0, "E_max_abs"), 1e-5);
+  EXPECT_GT(Cell(edge, 0, "band_pixels"), 0.0);
+  // Precision: the Float32 row is the reference; half differs but by little.
+  const auto& prec = knobs["precision"];
+  EXPECT_EQ(Cell(prec, 0, "max_abs"), 0.0);
+  EXPECT_LT(Cell(prec, 1, "max_abs"), 0.05);
+  fs::remove_all(out);
+}
+
+TEST(BenchAccuracy, BadFlagsFailWithUsage) {
+  FILE* pipe = popen((kBinary + " bench accuracy --res 12 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  EXPECT_NE(pclose(pipe), 0);
+  EXPECT_NE(output.find("--res expects WxH"), std::string::npos) << output;
+}
+
+}  // namespace

@@ -1,0 +1,151 @@
+#include "tools/accuracy/accuracy_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "delegate/mesh_refiner.h"
+#include "shading/glsl_cpp.h"
+
+namespace hds {
+
+LimitDistance LimitSurfaceDistance(const MeshRefiner& refiner, const std::vector<float>& coarse) {
+  LimitDistance out;
+  if (!refiner.IsBuilt() || coarse.empty()) return out;
+  std::vector<float> refined, limit;
+  refiner.RefineVertex(coarse.data(), 3, &refined);
+  refiner.LimitPositions(coarse.data(), &limit);
+  const size_t n = std::min(refined.size(), limit.size()) / 3;
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double dx = refined[3 * i] - limit[3 * i], dy = refined[3 * i + 1] - limit[3 * i + 1],
+                 dz = refined[3 * i + 2] - limit[3 * i + 2];
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    sum += d;
+    out.max = std::max(out.max, d);
+  }
+  out.vertices = n;
+  out.mean = n ? sum / double(n) : 0.0;
+  return out;
+}
+
+size_t CoveragePerimeter(const std::vector<uint8_t>& mask, int width, int height) {
+  auto at = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < width && y < height && mask[size_t(y) * width + x] != 0;
+  };
+  size_t edges = 0;
+  // Each pixel's left and top pair, plus the pairs across the right and bottom borders.
+  for (int y = 0; y <= height; ++y)
+    for (int x = 0; x <= width; ++x) {
+      if (y < height && at(x, y) != at(x - 1, y)) ++edges;
+      if (x < width && at(x, y) != at(x, y - 1)) ++edges;
+    }
+  return edges;
+}
+
+double SilhouetteErrorPixels(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
+                             int width, int height, size_t* differing) {
+  size_t diff = 0;
+  const size_t n = size_t(width) * height;
+  for (size_t i = 0; i < n; ++i) diff += (a[i] != 0) != (b[i] != 0);
+  if (differing) *differing = diff;
+  const double perimeter =
+      0.5 * double(CoveragePerimeter(a, width, height) + CoveragePerimeter(b, width, height));
+  return perimeter > 0 ? double(diff) / perimeter : 0.0;
+}
+
+std::vector<float> ToDisplay(const std::vector<float>& linearRgba) {
+  std::vector<float> out(linearRgba.size());
+  for (size_t i = 0; i < linearRgba.size(); ++i) {
+    float v = std::clamp(linearRgba[i], 0.0f, 1.0f);
+    if (i % 4 != 3) v = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    out[i] = v;
+  }
+  return out;
+}
+
+ColorError CompareColor(const std::vector<float>& test, const std::vector<float>& ref, int width,
+                        int height) {
+  ColorError e;
+  const float step = 1.0f / 255.0f;
+  auto differs = [&](const std::vector<float>& img, size_t p, size_t q) {
+    for (int c = 0; c < 3; ++c)
+      if (std::fabs(img[4 * p + c] - img[4 * q + c]) > step) return true;
+    return false;
+  };
+  double sumAll = 0, sumBoundary = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t p = size_t(y) * width + x;
+      double pixel = 0;
+      bool over = false;
+      for (int c = 0; c < 3; ++c) {
+        const double d = std::fabs(double(test[4 * p + c]) - ref[4 * p + c]);
+        pixel += d / 3.0;
+        e.maxAbs = std::max(e.maxAbs, d);
+        over = over || d > step;
+      }
+      e.pixelsOver1of255 += over;
+      sumAll += pixel;
+      bool boundary = false;
+      const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+      for (int k = 0; k < 4 && !boundary; ++k) {
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= width || ny[k] >= height) continue;
+        const size_t q = size_t(ny[k]) * width + nx[k];
+        boundary = differs(ref, p, q) || differs(test, p, q);
+      }
+      if (boundary) {
+        ++e.boundaryPixels;
+        sumBoundary += pixel;
+      }
+    }
+  const size_t n = size_t(width) * height;
+  e.meanAbs = n ? sumAll / double(n) : 0.0;
+  e.meanAbsBoundary = e.boundaryPixels ? sumBoundary / double(e.boundaryPixels) : 0.0;
+  return e;
+}
+
+std::vector<float> BruteForceSeedDistance(const std::vector<uint8_t>& seeds, int width, int height,
+                                          float cap) {
+  std::vector<float> out(size_t(width) * height, cap);
+  const int r = int(std::ceil(cap));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      float best = cap * cap;
+      for (int j = std::max(0, y - r); j <= std::min(height - 1, y + r); ++j)
+        for (int i = std::max(0, x - r); i <= std::min(width - 1, x + r); ++i)
+          if (seeds[size_t(j) * width + i]) {
+            const float d2 = float((i - x) * (i - x) + (j - y) * (j - y));
+            best = std::min(best, d2);
+          }
+      out[size_t(y) * width + x] = std::sqrt(best);
+    }
+  return out;
+}
+
+FieldError EdgeIntensityError(const std::vector<float>& testDistance,
+                              const std::vector<float>& refDistance, float widthPixels) {
+  FieldError e;
+  double sum = 0, bias = 0;
+  for (size_t i = 0; i < std::min(testDistance.size(), refDistance.size()); ++i) {
+    const float a = sl::hdsEdgeIntensity(testDistance[i], widthPixels);
+    const float b = sl::hdsEdgeIntensity(refDistance[i], widthPixels);
+    if (a <= 0 && b <= 0) continue;
+    const double d = std::fabs(double(a) - b);
+    ++e.bandPixels;
+    sum += d;
+    bias += double(testDistance[i]) - refDistance[i];
+    e.max = std::max(e.max, d);
+  }
+  e.meanBand = e.bandPixels ? sum / double(e.bandPixels) : 0.0;
+  e.meanDistanceBias = e.bandPixels ? bias / double(e.bandPixels) : 0.0;
+  return e;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t m = values.size() / 2;
+  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
+}  // namespace hds

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Turns the JSON of `hdstylized bench accuracy` into one PNG per knob (error vs ms, the
+default setting marked) and a markdown report with tables, the machine, the resolution and a
+recommendation per use (preview, lookdev, final).
+
+usage: plot_accuracy.py accuracy.json --out DIR --md REPORT.md
+"""
+import argparse
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def column(knob, name):
+    i = knob["columns"].index(name)
+    return [row[i] for row in knob["rows"]]
+
+
+def plot(knob, path):
+    ms, err = column(knob, knob["time_column"]), column(knob, knob["error_column"])
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
+    ax.plot(ms, err, "o-", color="#3465a4")
+    for label, x, y in zip(knob["settings"], ms, err):
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
+    d = knob["default"]
+    if 0 <= d < len(ms):
+        ax.plot([ms[d]], [err[d]], "s", markersize=11, markerfacecolor="none",
+                markeredgecolor="#cc0000", label="default: " + knob["settings"][d])
+        ax.legend(fontsize=8)
+    ax.set_xlabel(knob["time_column"] + " (median)")
+    ax.set_ylabel(knob["error_column"])
+    ax.set_title(knob["title"])
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def cheapest_under(knob, limit, errors=None):
+    """The fastest setting whose error is at most `limit` (else the most accurate one)."""
+    ms = column(knob, knob["time_column"])
+    err = errors if errors is not None else column(knob, knob["error_column"])
+    ok = [i for i in range(len(ms)) if err[i] <= limit]
+    if not ok:
+        return knob["settings"][min(range(len(err)), key=lambda i: err[i])]
+    return knob["settings"][min(ok, key=lambda i: ms[i])]
+
+
+# Error budgets per use, in each knob's error column's units: what a viewer tolerates while
+# iterating (preview), while judging the look (lookdev) and in a final frame.
+BUDGETS = {
+    "subdivision": ("silhouette error (px)", 2.0, 0.5, 0.1),
+    "supersample": ("mean boundary error (0..1)", 0.06, 0.02, 0.008),
+    "edge_field": ("mean band error in E", 0.1, 0.03, 0.005),
+    "precision": ("max display error (0..1)", 0.02, 1.0 / 255, 0.5 / 255),
+}
+
+
+def fmt(v):
+    if isinstance(v, float) and v != int(v):
+        return "%.4g" % v
+    return "%d" % v
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("json")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--md", required=True)
+    a = ap.parse_args()
+    with open(a.json) as f:
+        report = json.load(f)
+    md_dir = os.path.dirname(os.path.abspath(a.md))
+    lines = [
+        "# Accuracy vs speed",
+        "",
+        "Written by `hdstylized bench accuracy%s` (tools/accuracy/, plots by "
+        "tools/plot_accuracy.py); do not edit by hand." % (" --quick" if report["quick"] else ""),
+        "Every knob that trades quality for speed, measured in one run: its error against a "
+        "high-accuracy reference of the same scene, and its time (median of %d frames after a "
+        "warm-up frame)." % report["repeats"],
+        "",
+        "- CPU: %s" % report["machine"]["cpu"],
+        "- GL renderer (`EglContext::Renderer()`): %s" % report["machine"]["renderer"],
+        "- Resolution: %dx%d" % tuple(report["resolution"]),
+        "",
+        "The default setting is marked **bold** in the tables and with a red square in the plots.",
+        "",
+        "## Recommendations",
+        "",
+        "| Knob | Error budget (preview / lookdev / final) | Preview | Lookdev | Final |",
+        "|---|---|---|---|---|",
+    ]
+    sections = []
+    for knob in report["knobs"]:
+        png = os.path.join(a.out, knob["id"] + ".png")
+        plot(knob, png)
+        rel = os.path.relpath(png, md_dir)
+        name, preview, lookdev, final = BUDGETS.get(
+            knob["id"], (knob["error_column"], float("inf"), float("inf"), 0.0))
+        lines.append("| %s | %s ≤ %.3g / %.3g / %.3g | %s | %s | %s |" % (
+            knob["title"], name, preview, lookdev, final, cheapest_under(knob, preview),
+            cheapest_under(knob, lookdev), cheapest_under(knob, final)))
+        s = ["## " + knob["title"], "",
+             "Stage `%s`. Reference: %s." % (os.path.relpath(knob["stage"], os.getcwd())
+                                             if os.path.isabs(knob["stage"]) else knob["stage"],
+                                             knob["reference"]), ""]
+        s += ["- " + n for n in knob["notes"]]
+        s += ["", "| setting | " + " | ".join(knob["columns"]) + " |",
+              "|---|" + "---|" * len(knob["columns"])]
+        for i, (label, row) in enumerate(zip(knob["settings"], knob["rows"])):
+            cells = [fmt(v) for v in row]
+            if i == knob["default"]:
+                label, cells = "**%s** (default)" % label, ["**%s**" % c for c in cells]
+            s.append("| %s | %s |" % (label, " | ".join(cells)))
+        s += ["", "![%s](%s)" % (knob["title"], rel), "",
+              "Data: [`%s.csv`](%s)." % (knob["id"], os.path.relpath(
+                  os.path.join(a.out, knob["id"] + ".csv"), md_dir)), ""]
+        sections += s
+    lines += ["", "Each cell is the fastest setting whose error is within that use's budget "
+              "(the most accurate one when none is).", ""]
+    with open(a.md, "w") as f:
+        f.write("\n".join(lines + sections))
+
+
+if __name__ == "__main__":
+    main()

@@ -262,10 +262,12 @@ bool BrightnessFor(const Stage& stage, const Prim& mesh, const Stroke& stroke, i
 void PrintReport(int index, const Stroke& s, const PaintReport& r) {
   static const char* kBrush[] = {"boundary", "intensity", "smooth"};
   std::printf(
-      "stroke %d (%s @%s, %s %s %s): C %d, D %d vertices, %d changed; constraints %d (+%d), "
+      "stroke %d (%s @%s, %s%s %s): C %d, D %d vertices, %d changed; constraints %d (+%d), "
       "solve %.2f ms, evaluate %.2f ms, condition %.3g, stabilization %s, wrong side %d\n",
       index, s.mesh.c_str(), s.frame ? Number(*s.frame).c_str() : "default", kBrush[int(s.brush)],
-      s.mode == PaintMode::Light ? "light" : "dark",
+      s.brush == BrushKind::Smooth ? ""
+      : s.mode == PaintMode::Light ? " light"
+                                   : " dark",
       s.target == OffsetTarget::Diffuse ? "diffuse" : "specular", r.verticesInC, r.verticesInD,
       r.changedVertices, r.constraints, r.vertexConstraints, r.solveMs, r.evaluateMs,
       r.conditionEstimate, r.stabilization.c_str(), r.wrongSideVertices);

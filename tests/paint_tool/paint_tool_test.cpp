@@ -395,5 +395,31 @@ TEST_F(PaintToolTest, ReportLineNamesCountsAndSolverFigures) {
   EXPECT_NE(run.output.find("wrote " + out_), std::string::npos);
 }
 
+// The example of docs/paint.md keeps working on the stage it was written for.
+TEST_F(PaintToolTest, ExampleStrokeFilePaintsTheOffsetsDemo) {
+  const std::string demo = HDS_SOURCE_DIR "/stages/offsets_demo.usda";
+  const ToolRun run = RunTool(
+      "paint " + demo +
+      " --strokes " HDS_SOURCE_DIR "/stages/strokes/offsets_demo_strokes.json --out " + out_);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("stroke 3 (/World/Posed @1, intensity light specular)"),
+            std::string::npos)
+      << run.output;
+  const std::vector<float> before = ReadOffsets(demo, 21.0, "primvars:stylized:diffuseOffset",
+                                                "/World/Keyed"),
+                           after = ReadOffsets(out_, 21.0, "primvars:stylized:diffuseOffset",
+                                               "/World/Keyed");
+  ASSERT_EQ(before.size(), after.size());
+  int changed = 0;
+  for (size_t v = 0; v < after.size(); ++v) changed += after[v] != before[v];
+  EXPECT_GT(changed, 10);
+  EXPECT_LT(changed, int(after.size()) / 4);
+  // Frame 11's key is carried over untouched.
+  EXPECT_EQ(ReadOffsets(out_, 11.0, "primvars:stylized:diffuseOffset", "/World/Keyed"),
+            ReadOffsets(demo, 11.0, "primvars:stylized:diffuseOffset", "/World/Keyed"));
+  EXPECT_FALSE(ReadOffsets(out_, 1.0, "primvars:stylized:diffuseOffset", "/World/Posed").empty());
+  EXPECT_FALSE(ReadOffsets(out_, 1.0, "primvars:stylized:specularOffset", "/World/Posed").empty());
+}
+
 }  // namespace
 }  // namespace hds::test

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -73,7 +74,8 @@ ToolRun RunTool(const std::string& arguments) {
 }
 
 std::string ScratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hds_paint_tool_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("hds_paint_tool_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -26,7 +26,7 @@ struct ToolRun {
 // Runs build/bin/hdstylized with `arguments` (already quoted where needed).
 ToolRun RunTool(const std::string& arguments);
 
-// A fresh, empty folder for one test (removed first when left over).
+// A fresh, empty folder for one test, private to this process.
 std::string ScratchDir(const std::string& name);
 void WriteFile(const std::string& path, const std::string& text);
 std::string ReadFile(const std::string& path);

@@ -80,6 +80,8 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
   EXPECT_EQ(edge["settings"][0], "exact");
   EXPECT_LT(Cell(edge, 0, "E_max_abs"), 1e-5);
   EXPECT_GT(Cell(edge, 0, "band_pixels"), 0.0);
+  for (size_t r = 1; r < edge["rows"].size(); ++r)
+    EXPECT_LE(Cell(edge, r, "E_max_vs_own_limit"), 1.0) << r;
   // Precision: the Float32 row is the reference; half differs but by little.
   const auto& prec = knobs["precision"];
   EXPECT_EQ(Cell(prec, 0, "max_abs"), 0.0);

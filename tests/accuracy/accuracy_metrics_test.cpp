@@ -161,6 +161,32 @@ TEST(EdgeField, IntensityErrorOfAOnePixelBias) {
   EXPECT_EQ(EdgeIntensityError(ref, ref, 4).max, 0.0);
 }
 
+TEST(EdgeField, SparseLimitIsTheNearestDissimilarPixelInTheDisk) {
+  // Two flat regions of different material (id 1 left of column 8, id 2 from it), one facing
+  // normal, one depth; the top row is background. w = 4.
+  const int w = 16, h = 8;
+  EdgeGBuffer g{w, h, std::vector<float>(w * h, 1.0f), {}, std::vector<float>(w * h, 0.0f)};
+  for (int i = 0; i < w * h; ++i) g.normal.insert(g.normal.end(), {0, 0, 1});
+  for (int y = 1; y < h; ++y)
+    for (int x = 0; x < w; ++x) g.id[y * w + x] = x < 8 ? 1.0f : 2.0f;
+  for (int x = 0; x < w; ++x) g.depth[x] = 0;
+  auto d = BruteForceSparseLimit(g, 4, 0.05f, 30, true);
+  EXPECT_FLOAT_EQ(d[4 * w + 5], 3.0f);
+  EXPECT_FLOAT_EQ(d[4 * w + 7], 1.0f);
+  EXPECT_FLOAT_EQ(d[4 * w + 8], 1.0f);
+  EXPECT_FLOAT_EQ(d[6 * w + 3], 5.0f);  // boundary and background 5, 6 px away: none
+  EXPECT_FLOAT_EQ(d[0 * w + 8], 5.0f);  // background: no samples
+  EXPECT_FLOAT_EQ(d[1 * w + 3], 1.0f);  // next to the background: dissimilar depth and id
+  // A slope of 0.02 per pixel with a 0.05 depth threshold: no 4-neighbour pair is dissimilar
+  // (no seed), but pixels 3 px apart are, so the sparse limit sees an "edge" everywhere.
+  std::fill(g.id.begin(), g.id.end(), 1.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) g.depth[y * w + x] = 1.0f + 0.02f * x;
+  d = BruteForceSparseLimit(g, 4, 0.05f, 30, true);
+  EXPECT_FLOAT_EQ(d[4 * w + 8], 3.0f);
+  EXPECT_FLOAT_EQ(d[4 * w + 1], 3.0f);
+}
+
 TEST(Median, OddAndEven) {
   EXPECT_EQ(Median({3, 1, 2}), 2.0);
   EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);

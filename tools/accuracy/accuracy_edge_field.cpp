@@ -40,14 +40,30 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   const std::vector<float> reference =
       BruteForceSeedDistance(seeds, result.width, result.height, cap);
 
+  // The g-buffer for the sparse method's own limit: depth and normal AOVs (the normal angle
+  // is the same in world and view space), the prim id standing in for the material id (one
+  // material per prim on this stage).
+  RenderRequest aovRequest = request;
+  aovRequest.wantDepth = aovRequest.wantNormal = aovRequest.wantId = true;
+  RenderResult aovs;
+  FrameStats aovStats;
+  double aovMs = 0;
+  if (!scene->Render(delegate, aovRequest, -1, &aovs, &aovStats, &aovMs, error)) return false;
+  const EdgeFieldSettings settings =
+      scene->index().settings() ? scene->index().settings()->edge : EdgeFieldSettings{};
+  const EdgeGBuffer gbuffer{aovs.width, aovs.height, aovs.depth, aovs.normal, aovs.id};
+  const std::vector<float> sparseLimit = BruteForceSparseLimit(
+      gbuffer, widthPixels, settings.depthThreshold, settings.normalThreshold, settings.materialId);
+
   table->id = "edge_field";
   table->title = "Edge field method (sparse M samples vs exact)";
   table->stage = options.edgeStage;
   table->reference =
       "CPU brute-force Euclidean distance to the seed pixels of the exact GPU "
       "field, E = hdsEdgeIntensity(d, w)";
-  table->columns = {"samples",     "E_mean_abs", "E_max_abs", "d_bias_px",
-                    "band_pixels", "edge_ms",    "ms_frame",  "width_px"};
+  table->columns = {
+      "samples", "E_mean_abs", "E_max_abs", "d_bias_px",           "band_pixels",
+      "edge_ms", "ms_frame",   "width_px",  "E_mean_vs_own_limit", "E_max_vs_own_limit"};
   table->timeColumn = "edge_ms";
   table->errorColumn = "E_mean_abs";
   table->notes = {
@@ -56,13 +72,21 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
       "largest anywhere; d_bias_px: mean d_E - d_ref over the band (the sparse method measures "
       "the distance to the nearest dissimilar sample across the boundary, the exact one to the "
       "nearest seed, which is on this pixel's own side: about 1 px apart)",
-      "edge_ms: median of FrameStats 'edgeField'; ms_frame: the whole Render call"};
+      "edge_ms: median of FrameStats 'edgeField'; ms_frame: the whole Render call",
+      "E_mean_vs_own_limit / E_max_vs_own_limit: sparse rows against what the sparse method "
+      "converges to as M grows (CPU brute force over the disk of radius w: nearest pixel "
+      "dissimilar to this one, from the depth/normal/id AOVs); the sampling error M controls. "
+      "The gap between the two is the definitions' difference: sparse compares a pixel with "
+      "pixels up to w away, so smooth depth/normal change over w counts as an edge; exact "
+      "seeds need a dissimilar 4-neighbour"};
   table->defaultRow = 0;  // RenderRequest and `render --edge-method` default to exact
   auto add = [&](int samples, const std::vector<float>& d) {
     const FieldError e = EdgeIntensityError(d, reference, widthPixels);
+    const FieldError own = EdgeIntensityError(d, samples ? sparseLimit : reference, widthPixels);
     table->settings.push_back(samples ? "sparse M=" + std::to_string(samples) : "exact");
     table->values.push_back({double(samples), e.meanBand, e.max, e.meanDistanceBias,
-                             double(e.bandPixels), edgeMs, ms, double(widthPixels)});
+                             double(e.bandPixels), edgeMs, ms, double(widthPixels), own.meanBand,
+                             own.max});
   };
   add(0, exactGpu);
   const std::vector<int> samples =

@@ -122,6 +122,40 @@ std::vector<float> BruteForceSeedDistance(const std::vector<uint8_t>& seeds, int
   return out;
 }
 
+std::vector<float> BruteForceSparseLimit(const EdgeGBuffer& g, float widthPixels,
+                                         float depthThreshold, float normalThresholdDegrees,
+                                         bool materialId) {
+  const float none = widthPixels + 1.0f;
+  std::vector<float> out(size_t(g.width) * g.height, none);
+  sl::EdgeThresholds t;
+  t.depth = depthThreshold;
+  t.normalAngle = glm::radians(normalThresholdDegrees);
+  t.materialId = materialId;
+  const int r = int(std::floor(widthPixels));
+  auto material = [&](size_t i) { return g.id[i] > 0 ? g.id[i] : -1.0f; };
+  auto depth = [&](size_t i) { return g.depth[i] > 0 ? g.depth[i] : 1.0e30f; };
+  auto normal = [&](size_t i) {
+    return glm::vec3(g.normal[3 * i], g.normal[3 * i + 1], g.normal[3 * i + 2]);
+  };
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const size_t p = size_t(y) * g.width + x;
+      if (material(p) < 0) continue;  // the sparse pass takes no samples on the background
+      float best = none;
+      for (int j = std::max(0, y - r); j <= std::min(g.height - 1, y + r); ++j)
+        for (int i = std::max(0, x - r); i <= std::min(g.width - 1, x + r); ++i) {
+          const float d = std::sqrt(float((i - x) * (i - x) + (j - y) * (j - y)));
+          if (d == 0 || d > widthPixels || d >= best) continue;
+          const size_t q = size_t(j) * g.width + i;
+          if (sl::hdsIsDissimilar(sl::hdsPropertyDistance(depth(p), normal(p), material(p),
+                                                          depth(q), normal(q), material(q), t)))
+            best = d;
+        }
+      out[p] = best;
+    }
+  return out;
+}
+
 FieldError EdgeIntensityError(const std::vector<float>& testDistance,
                               const std::vector<float>& refDistance, float widthPixels) {
   FieldError e;

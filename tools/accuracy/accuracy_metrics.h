@@ -49,6 +49,20 @@ ColorError CompareColor(const std::vector<float>& test, const std::vector<float>
 std::vector<float> BruteForceSeedDistance(const std::vector<uint8_t>& seeds, int width, int height,
                                           float cap);
 
+// The limit the sparse method converges to as M grows (thesis 5.6.1): per drawn pixel, the
+// distance to the nearest pixel within `widthPixels` that is dissimilar to it (Eq. 5.9, the
+// same hdsPropertyDistance as pass_edge_sparse.frag.glsl), by brute force over the disk.
+// depth: view depth (0 = background), normal: 3 per pixel (any one frame for all pixels),
+// id: material (or prim) id per pixel, 0 = background. Background pixels and pixels with no
+// dissimilar pixel in reach get widthPixels + 1, as on the GPU.
+struct EdgeGBuffer {
+  int width = 0, height = 0;
+  std::vector<float> depth, normal, id;
+};
+std::vector<float> BruteForceSparseLimit(const EdgeGBuffer& g, float widthPixels,
+                                         float depthThreshold, float normalThresholdDegrees,
+                                         bool materialId);
+
 // Error of the edge intensity E = hdsEdgeIntensity(d, w) (Eq. 5.10) of `test` distances against
 // `ref` distances. The band: pixels where either E > 0 (elsewhere both are 0 by definition).
 struct FieldError {

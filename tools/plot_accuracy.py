@@ -23,14 +23,23 @@ def column(knob, name):
 def plot(knob, path):
     ms, err = column(knob, knob["time_column"]), column(knob, knob["error_column"])
     fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
-    ax.plot(ms, err, "o-", color="#3465a4")
+    order = sorted(range(len(ms)), key=lambda i: ms[i])  # lines run left to right
+
+    def line(ys, style, color, label):
+        ax.plot([ms[i] for i in order], [ys[i] for i in order], style, color=color, label=label)
+
+    line(err, "o-", "#3465a4", knob["error_column"])
+    # A second error series where the knob has one (edge field: against its own limit).
+    own = knob["error_column"].replace("_abs", "") + "_vs_own_limit"
+    if own in knob["columns"]:
+        line(column(knob, own), "^--", "#73d216", own)
     for label, x, y in zip(knob["settings"], ms, err):
         ax.annotate(label, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
     d = knob["default"]
     if 0 <= d < len(ms):
         ax.plot([ms[d]], [err[d]], "s", markersize=11, markerfacecolor="none",
                 markeredgecolor="#cc0000", label="default: " + knob["settings"][d])
-        ax.legend(fontsize=8)
+    ax.legend(fontsize=8)
     ax.set_xlabel(knob["time_column"] + " (median)")
     ax.set_ylabel(knob["error_column"])
     ax.set_title(knob["title"])
@@ -87,6 +96,10 @@ def main():
         "- CPU: %s" % report["machine"]["cpu"],
         "- GL renderer (`EglContext::Renderer()`): %s" % report["machine"]["renderer"],
         "- Resolution: %dx%d" % tuple(report["resolution"]),
+        "",
+        "Times are wall-clock medians of `RenderDelegate::Render` (sync excluded) on this "
+        "machine; compare them within one run only (on a shared or software-rendered machine "
+        "the same setting varies by tens of percent between runs).",
         "",
         "The default setting is marked **bold** in the tables and with a red square in the plots.",
         "",

@@ -83,7 +83,6 @@ std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
 
 RenderDelegate::~RenderDelegate() {
   // GL objects go before the context that owns them.
-  gpuMeshes_.clear();
   textures_.clear();
   geometryBuffer_ = GlFramebuffer();
   shadeTarget_ = GlFramebuffer();
@@ -96,14 +95,13 @@ RenderDelegate::~RenderDelegate() {
 void RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid()) continue;
-    std::unique_ptr<GpuMesh>& gpu = gpuMeshes_[path];
     uint32_t changed = mesh->changedAttributes();
-    if (!gpu) {
-      gpu = std::make_unique<GpuMesh>();
+    if (!mesh->gpu()) {
+      mesh->SetGpu(std::make_unique<GpuMesh>());
       changed = ~0u;
     }
-    if (changed) stats.uploadedBytes += gpu->Update(mesh->drawData(), changed);
-    const_cast<MeshPrim&>(*mesh).ClearChanged();
+    if (changed) stats.uploadedBytes += mesh->gpu()->Update(mesh->drawData(), changed);
+    mesh->ClearChanged();
   }
 }
 
@@ -155,7 +153,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
     for (const MaterialRange& range : draw.ranges) {
       auto id = frame.materialIds.find(range.materialPath);
       program->SetUniform("uMaterialId", id == frame.materialIds.end() ? 0.0f : id->second);
-      gpuMeshes_.at(path)->Draw(range.firstIndex, range.indexCount);
+      mesh->gpu()->Draw(range.firstIndex, range.indexCount);
     }
   }
   return true;
@@ -257,7 +255,7 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
       program->SetUniform("uModel", glm::mat4(model));
       program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
       program->SetUniform("uPrimId", float(primIndex));
-      gpuMeshes_.at(path)->Draw(range.firstIndex, range.indexCount);
+      mesh->gpu()->Draw(range.firstIndex, range.indexCount);
     }
   }
   return true;

@@ -61,7 +61,6 @@ class RenderDelegate {
   std::unique_ptr<ShaderCache> shaders_;
   std::unique_ptr<ImagePass> image_;
   std::unique_ptr<EdgeFieldPass> edgeField_;
-  std::map<std::string, std::unique_ptr<GpuMesh>> gpuMeshes_;
   std::map<std::string, std::unique_ptr<GpuTexture>> textures_;  // by role + path
   GlFramebuffer geometryBuffer_;  // RGBA32F view normal + depth, R32F material id, depth
   GlFramebuffer shadeTarget_;     // color (+ normal, position, id AOVs), depth

@@ -32,6 +32,7 @@ class RenderIndex {
   void Sync(int levelOverride, FrameStats& stats);
 
   ChangeTracker& changeTracker() { return tracker_; }
+  // Meshes are handed out mutable to the render delegate, which fills their GPU buffers.
   const std::map<std::string, std::unique_ptr<MeshPrim>>& meshes() const { return meshes_; }
   const std::map<std::string, CameraData>& cameras() const { return cameras_; }
   const std::map<std::string, LightData>& lights() const { return lights_; }

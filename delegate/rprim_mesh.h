@@ -3,11 +3,11 @@
 // through the same stencils only when they are dirty, and keeps the draw data the GPU side
 // uploads. Implicit shapes arrive here as meshes too.
 
+#include <glm/glm.hpp>
 #include <string>
 
-#include <glm/glm.hpp>
-
 #include "delegate/dirty_bits.h"
+#include "delegate/gpu_mesh.h"
 #include "delegate/mesh_draw_data.h"
 #include "delegate/mesh_refiner.h"
 #include "delegate/render_stats.h"
@@ -35,6 +35,10 @@ class MeshPrim {
   // Attributes changed by the last Sync (bit i = DrawAttribute i; bit 31 = indices).
   uint32_t changedAttributes() const { return changed_; }
   void ClearChanged() { changed_ = 0; }
+  // The prim's GPU buffers (created and filled by the render delegate), owned by the prim as
+  // Hydra prims own theirs, so two render indices never share a mesh's buffers.
+  GpuMesh* gpu() const { return gpu_.get(); }
+  void SetGpu(std::unique_ptr<GpuMesh> gpu) { gpu_ = std::move(gpu); }
   // Object-space bounds of the refined points.
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
@@ -67,6 +71,7 @@ class MeshPrim {
   std::vector<std::string> materialPaths_;
   // Nothing uploaded yet: every attribute counts as changed, so a GPU mesh the delegate kept
   // under the same path from an earlier render index is rewritten whole (absent ones disabled).
+  std::unique_ptr<GpuMesh> gpu_;
   uint32_t changed_ = ~0u;
   glm::vec3 boundsMin_ = glm::vec3(0), boundsMax_ = glm::vec3(0);
 };

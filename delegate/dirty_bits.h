@@ -16,8 +16,8 @@ constexpr DirtyBits Primvar = 1u << 2;     // primvars: offsets, st, normals, di
 constexpr DirtyBits Transform = 1u << 3;   // world transform
 constexpr DirtyBits MaterialId = 1u << 4;  // material binding
 constexpr DirtyBits Visibility = 1u << 5;
-constexpr DirtyBits Params = 1u << 6;      // camera/light/material/settings parameters
-constexpr DirtyBits RefineLevel = 1u << 7; // subdivision level
+constexpr DirtyBits Params = 1u << 6;       // camera/light/material/settings parameters
+constexpr DirtyBits RefineLevel = 1u << 7;  // subdivision level
 constexpr DirtyBits AllDirty = ~0u;
 }  // namespace Dirty
 

@@ -1,7 +1,6 @@
 #include "delegate/edge_field_pass.h"
 
 #include <cmath>
-
 #include <glm/glm.hpp>
 
 namespace hds {

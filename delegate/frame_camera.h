@@ -2,9 +2,8 @@
 // The camera a frame is seen through: the requested camera, else the render settings'
 // camera, else the first camera of the stage, else one that frames the stage's bounds.
 
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "delegate/render_index.h"
 #include "schemas/diagnostics.h"

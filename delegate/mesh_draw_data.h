@@ -3,15 +3,22 @@
 // Built on the CPU by MeshPrim from the refiner's output; uploaded by the GPU side.
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace hds {
 
 // Vertex attributes the shaders read, in attribute-location order.
-enum class DrawAttribute { Position, Normal, St, DiffuseOffset, SpecularOffset, DisplayColor, Count };
+enum class DrawAttribute {
+  Position,
+  Normal,
+  St,
+  DiffuseOffset,
+  SpecularOffset,
+  DisplayColor,
+  Count
+};
 int AttributeWidth(DrawAttribute a);
 const char* AttributeName(DrawAttribute a);
 
@@ -25,8 +32,8 @@ struct MeshDrawData {
   // Per draw vertex, AttributeWidth floats each; an empty array means "not authored": the
   // shader then sees `constant[a]` instead.
   std::vector<float> attributes[int(DrawAttribute::Count)];
-  glm::vec4 constant[int(DrawAttribute::Count)] = {glm::vec4(0), glm::vec4(0, 0, 1, 0), glm::vec4(0),
-                                                   glm::vec4(0), glm::vec4(0), glm::vec4(1)};
+  glm::vec4 constant[int(DrawAttribute::Count)] = {
+      glm::vec4(0), glm::vec4(0, 0, 1, 0), glm::vec4(0), glm::vec4(0), glm::vec4(0), glm::vec4(1)};
   std::vector<uint32_t> indices;  // triangles, sorted by material range
   std::vector<MaterialRange> ranges;
   int drawVertexCount = 0;

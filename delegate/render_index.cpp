@@ -76,8 +76,9 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
     mesh->Sync(delegate_, level, &bits, stats);
     tracker_.Clean(path, Dirty::AllDirty);
   }
-  stats.AddTime("sync", std::chrono::duration<double, std::milli>(
-                            std::chrono::steady_clock::now() - start).count());
+  stats.AddTime(
+      "sync",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {

@@ -36,7 +36,9 @@ class RenderIndex {
   const std::map<std::string, std::unique_ptr<MeshPrim>>& meshes() const { return meshes_; }
   const std::map<std::string, CameraData>& cameras() const { return cameras_; }
   const std::map<std::string, LightData>& lights() const { return lights_; }
-  const std::map<std::string, std::unique_ptr<MaterialPrim>>& materials() const { return materials_; }
+  const std::map<std::string, std::unique_ptr<MaterialPrim>>& materials() const {
+    return materials_;
+  }
   const std::optional<RenderSettingsData>& settings() const { return settings_; }
   // A material by path, or the toon fallback for "" and for unknown paths.
   const MaterialPrim& MaterialFor(const std::string& path) const;

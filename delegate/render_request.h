@@ -1,10 +1,9 @@
 #pragma once
 // What a frame is asked to produce, and what it produced.
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace hds {
 
@@ -27,10 +26,10 @@ struct RenderRequest {
 // AOVs of one frame, rows top-down, linear color.
 struct RenderResult {
   int width = 0, height = 0;
-  std::vector<float> color;   // RGBA
-  std::vector<float> depth;   // camera-space distance along the view axis; 0 = background
-  std::vector<float> normal;  // world-space unit normal, 3 per pixel
-  std::vector<float> id;      // 1 + index of the drawn prim in RenderResult::primPaths; 0 = none
+  std::vector<float> color;     // RGBA
+  std::vector<float> depth;     // camera-space distance along the view axis; 0 = background
+  std::vector<float> normal;    // world-space unit normal, 3 per pixel
+  std::vector<float> id;        // 1 + index of the drawn prim in RenderResult::primPaths; 0 = none
   std::vector<float> position;  // world-space surface position, 3 per pixel (picking)
   std::vector<float> edgeDistance;  // d_E in pixels, when the edge field ran without supersampling
   std::vector<std::string> primPaths;

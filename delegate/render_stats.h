@@ -10,13 +10,15 @@ namespace hds {
 
 struct FrameStats {
   double frame = 0.0;
-  std::vector<std::string> passes;          // names in execution order
-  std::vector<std::string> refinedMeshes;   // topology refinement ran
-  std::vector<std::string> evaluatedMeshes; // points or primvars re-evaluated
+  std::vector<std::string> passes;           // names in execution order
+  std::vector<std::string> refinedMeshes;    // topology refinement ran
+  std::vector<std::string> evaluatedMeshes;  // points or primvars re-evaluated
   size_t uploadedBytes = 0;
   std::vector<std::pair<std::string, double>> ms;  // phase -> milliseconds, in order
 
-  void AddTime(const std::string& phase, double milliseconds) { ms.emplace_back(phase, milliseconds); }
+  void AddTime(const std::string& phase, double milliseconds) {
+    ms.emplace_back(phase, milliseconds);
+  }
   double TotalMs() const {
     double t = 0;
     for (const auto& [phase, v] : ms) t += v;

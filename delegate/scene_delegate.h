@@ -3,11 +3,10 @@
 // UsdImagingDelegate). It answers queries for a prim path at the current time and knows,
 // per prim, which dirty bits vary over time.
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "delegate/dirty_bits.h"
 #include "schemas/camera.h"
@@ -61,7 +60,7 @@ class SceneDelegate {
   // Light-driven offset poses of a mesh (STAGE-SCHEMA: primvars:stylized:diffuseOffset:pose:NAME
   // with stylized:pose:NAME:lightDirection and rel stylized:poseLight). Empty names: none.
   struct OffsetPoses {
-    std::vector<std::string> primvarNames;  // "stylized:diffuseOffset:pose:NAME"
+    std::vector<std::string> primvarNames;    // "stylized:diffuseOffset:pose:NAME"
     std::vector<glm::dvec3> lightDirections;  // object space, as painted
     std::string lightPath;
   };

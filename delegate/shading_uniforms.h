@@ -15,7 +15,8 @@ namespace hds {
 void SetRampUniforms(const GlProgram& p, const std::string& name, const sl::Ramp& ramp);
 void SetToneEffectsUniforms(const GlProgram& p, const std::string& name, const sl::ToneEffects& e);
 void SetToonUniforms(const GlProgram& p, const std::string& name, const sl::ToonParams& toon);
-void SetLitSphereUniforms(const GlProgram& p, const std::string& name, const sl::LitSphereParams& ls);
+void SetLitSphereUniforms(const GlProgram& p, const std::string& name,
+                          const sl::LitSphereParams& ls);
 void SetLightUniforms(const GlProgram& p, const std::string& arrayName,
                       const std::vector<sl::ShadingLight>& lights);
 

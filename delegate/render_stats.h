@@ -19,6 +19,12 @@ struct FrameStats {
   void AddTime(const std::string& phase, double milliseconds) {
     ms.emplace_back(phase, milliseconds);
   }
+  // Milliseconds of `phase` ("sync", "shade", "edgeField", ...), 0 when it did not run.
+  double PhaseMs(const std::string& phase) const {
+    for (const auto& [name, v] : ms)
+      if (name == phase) return v;
+    return 0.0;
+  }
   double TotalMs() const {
     double t = 0;
     for (const auto& [phase, v] : ms) t += v;

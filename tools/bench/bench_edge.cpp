@@ -5,6 +5,8 @@
 // HDS_BENCH_RES (e.g. 960x540) overrides the resolution.
 #include <benchmark/benchmark.h>
 
+#include "tools/bench/bench_stats.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -54,11 +56,6 @@ struct EdgeBenchScene {
   }
 };
 
-double PhaseMs(const FrameStats& stats, const std::string& phase) {
-  for (const auto& [name, ms] : stats.ms)
-    if (name == phase) return ms;
-  return 0.0;
-}
 
 // samples 0: the exact method.
 void EdgeFrame(benchmark::State& state, int samples) {
@@ -87,8 +84,8 @@ void EdgeFrame(benchmark::State& state, int samples) {
       state.SkipWithError("render failed");
       return;
     }
-    edgeMs += PhaseMs(stats, "edgeField");
-    shadeMs += PhaseMs(stats, "shade");
+    edgeMs += stats.PhaseMs("edgeField");
+    shadeMs += stats.PhaseMs("shade");
   }
   const double n = double(state.iterations());
   state.counters["edge_ms"] = edgeMs / n;

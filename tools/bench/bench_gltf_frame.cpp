@@ -8,6 +8,8 @@
 // HDS_BENCH_RES (e.g. 960x540) overrides the resolution.
 #include <benchmark/benchmark.h>
 
+#include "tools/bench/bench_stats.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,11 +37,6 @@ double MsSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 void GltfFoxStageOpen(benchmark::State& state) {
   for (auto _ : state) {

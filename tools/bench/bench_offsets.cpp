@@ -4,6 +4,8 @@
 // rendered alternately in one loop at 1920×1080 (HDS_BENCH_RES overrides), medians reported.
 #include <benchmark/benchmark.h>
 
+#include "tools/bench/bench_stats.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -44,10 +46,6 @@ struct OffsetScene {
   }
 };
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 void OffsetsVsNone(benchmark::State& state) {
   std::string error;

@@ -7,6 +7,8 @@
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
 
+#include "tools/bench/bench_stats.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -81,16 +83,7 @@ RenderRequest Request(bool lambert) {
   return r;
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
-double PhaseMs(const FrameStats& s, const std::string& phase) {
-  for (const auto& [name, ms] : s.ms)
-    if (name == phase) return ms;
-  return 0.0;
-}
 
 void DemoCelVsLambert(benchmark::State& state) {
   BenchScene& scene = BenchScene::Get();
@@ -104,7 +97,7 @@ void DemoCelVsLambert(benchmark::State& state) {
     for (bool lambert : {false, true}) {
       FrameStats stats;
       frame.Render(*scene.renderDelegate, start, Request(lambert), &stats);
-      (lambert ? lambertPass : celPass).push_back(PhaseMs(stats, lambert ? "lambert" : "shade"));
+      (lambert ? lambertPass : celPass).push_back(stats.PhaseMs(lambert ? "lambert" : "shade"));
       (lambert ? lambertFrame : celFrame).push_back(stats.TotalMs());
     }
   }
@@ -128,12 +121,12 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
     FrameStats stats;
     frame.Render(*scene.renderDelegate, start, Request(false), &stats);
     first.push_back(stats.TotalMs());
-    firstPrep.push_back(PhaseMs(stats, "sync") + PhaseMs(stats, "upload"));
+    firstPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
     for (const auto& [path, light] : frame.index.lights())
       frame.index.changeTracker().MarkDirty(path, Dirty::Params);
     frame.Render(*scene.renderDelegate, start, Request(false), &stats);
     lightOnly.push_back(stats.TotalMs());
-    lightOnlyPrep.push_back(PhaseMs(stats, "sync") + PhaseMs(stats, "upload"));
+    lightOnlyPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
   }
   state.counters["first_frame_ms"] = Median(first);
   state.counters["light_only_ms"] = Median(lightOnly);

@@ -1,0 +1,15 @@
+#pragma once
+// What the side-by-side benchmarks report: medians of per-iteration figures.
+
+#include <algorithm>
+#include <vector>
+
+namespace hds {
+
+inline double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace hds

@@ -50,10 +50,7 @@ bool AccuracyScene::Measure(RenderDelegate& delegate, const RenderRequest& reque
   for (int i = 0; i < repeats; ++i) {
     if (!Render(delegate, request, levelOverride, result, &stats, &ms, error)) return false;
     wall.push_back(ms);
-    double p = 0;
-    for (const auto& [name, v] : stats.ms)
-      if (name == phase) p += v;
-    phaseMs.push_back(p);
+    phaseMs.push_back(stats.PhaseMs(phase));
   }
   *medianMs = Median(wall);
   if (medianPhaseMs) *medianPhaseMs = Median(phaseMs);

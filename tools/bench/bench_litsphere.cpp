@@ -127,8 +127,7 @@ struct Scene {
     index->SetTime(1.0);
     index->Sync(-1, stats);
     if (!rd.Render(*index, *sceneDelegate, request, stats, &result, diag)) return false;
-    for (const auto& [phase, ms] : stats.ms)
-      if (phase == "shade") *shadeMs = ms;
+    *shadeMs = stats.PhaseMs("shade");
     *totalMs = stats.TotalMs();
     return true;
   }

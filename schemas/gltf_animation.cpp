@@ -182,6 +182,12 @@ SampledAnimation SampleAnimation(const tinygltf::Model& model, int animationInde
     }
   }
   if (channels.empty()) return out;
+  // Every frame is sampled ahead of time: refuse clips longer than a day at 24 fps (a key
+  // time of 1e22 s would overflow the frame count and the allocation), and non-finite times.
+  constexpr double kMaxFrames = 24.0 * 3600.0 * 24.0;
+  if (!(endTime * kTimeCodesPerSecond < kMaxFrames))
+    throw GltfError(where + ": the clip ends at " + std::to_string(endTime) +
+                    " s, longer than the 24 h of frames that are sampled");
   // Frames 0 .. ceil(end × 24): the last frame reaches (or just passes) the clip's end.
   out.frameCount = int(std::ceil(endTime * kTimeCodesPerSecond - 1e-6)) + 1;
   out.frames.assign(size_t(out.frameCount), rest);

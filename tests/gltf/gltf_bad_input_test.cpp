@@ -71,6 +71,25 @@ class GltfBadInput : public ::testing::Test {
 const char* kPositions =
     R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])";
 
+// Found by fuzz_gltf: a key time of 1e22 s overflowed the sampled frame count (UB) and would
+// have allocated ~1e23 frames. Clips longer than 24 h are refused with an error.
+TEST_F(GltfBadInput, AnAnimationEndingAbsurdlyLateIsAnError) {
+  const std::string path = Write("late.gltf", R"({"asset": {"version": "2.0"},
+    "buffers": [{"uri": "data:application/octet-stream;base64,AAAAAHiGB2QAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAA=",
+                 "byteLength": 32}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 8},
+                    {"buffer": 0, "byteOffset": 8, "byteLength": 24}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 2, "type": "SCALAR",
+                   "min": [0], "max": [1e22]},
+                  {"bufferView": 1, "componentType": 5126, "count": 2, "type": "VEC3"}],
+    "nodes": [{"name": "Mover"}], "scenes": [{"nodes": [0]}],
+    "animations": [{"channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}],
+                    "samplers": [{"input": 0, "output": 1}]}]})");
+  const Diagnostic error = ExpectOneError(path);
+  EXPECT_NE(error.message.find("animations[0]"), std::string::npos) << error.message;
+  EXPECT_NE(error.message.find("longer than"), std::string::npos) << error.message;
+}
+
 TEST_F(GltfBadInput, TheValidTriangleLoads) {
   Diagnostics diag;
   std::shared_ptr<Layer> layer = ReadGltfLayer(Triangle(kPositions), diag);

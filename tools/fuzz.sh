@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (ASan + UBSan) into build-fuzz/ and runs each for
 # SECONDS (default 60) over its corpus: tests/fuzz/corpus_* plus the external sample files.
-# A crash leaves its input as build-fuzz/crash-*; add it to a regression test.
-# Longer runs: tools/fuzz.sh 3600
+# SEED (default 1) makes the run repeatable, so CI explores the same inputs every time;
+# SEED 0 lets libFuzzer pick one. A crash leaves its input as build-fuzz/crash-*; turn it into
+# a regression test. Longer, exploring runs: tools/fuzz.sh 3600 0
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
+seed="${2:-1}"
 shared="$root/../shared/assets/external"
 cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHDS_FUZZ=ON \
   -DHDS_BUILD_TESTS=ON -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
@@ -13,8 +15,8 @@ cmake --build "$root/build-fuzz" --target fuzz_usda fuzz_gltf -j"$(nproc)"
 cd "$root/build-fuzz"
 mkdir -p corpus-usda corpus-gltf
 # New inputs go to the first folder; the others are read-only seeds.
-bin/fuzz_usda -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 corpus-usda \
+bin/fuzz_usda -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 corpus-usda \
   "$root/tests/fuzz/corpus_usda" "$shared/usda"
-bin/fuzz_gltf -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 corpus-gltf \
+bin/fuzz_gltf -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 corpus-gltf \
   "$root/tests/fuzz/corpus_gltf" "$shared/gltf"
 echo "fuzzing: fuzz_usda and fuzz_gltf ran ${seconds}s each without a crash"

@@ -182,12 +182,16 @@ SampledAnimation SampleAnimation(const tinygltf::Model& model, int animationInde
     }
   }
   if (channels.empty()) return out;
-  // Every frame is sampled ahead of time: refuse clips longer than a day at 24 fps (a key
-  // time of 1e22 s would overflow the frame count and the allocation), and non-finite times.
-  constexpr double kMaxFrames = 24.0 * 3600.0 * 24.0;
-  if (!(endTime * kTimeCodesPerSecond < kMaxFrames))
+  // Every frame of every node is sampled ahead of time: refuse clips longer than 10 minutes
+  // at 24 fps (a key time of 1e22 s overflowed the frame count; long ones exhaust memory),
+  // non-finite times, and more node poses than kMaxSampledPoses.
+  if (!(endTime * kTimeCodesPerSecond < kMaxSampledFrames))
     throw GltfError(where + ": the clip ends at " + std::to_string(endTime) +
-                    " s, longer than the 24 h of frames that are sampled");
+                    " s, longer than the 10 minutes of frames that are sampled");
+  if ((endTime * kTimeCodesPerSecond + 2) * double(nodes) > kMaxSampledPoses)
+    throw GltfError(where + ": " + std::to_string(nodes) + " nodes over " +
+                    std::to_string(endTime) + " s are more poses than are sampled (" +
+                    std::to_string(int(kMaxSampledPoses)) + ")");
   // Frames 0 .. ceil(end × 24): the last frame reaches (or just passes) the clip's end.
   out.frameCount = int(std::ceil(endTime * kTimeCodesPerSecond - 1e-6)) + 1;
   out.frames.assign(size_t(out.frameCount), rest);

@@ -50,6 +50,13 @@ struct NodePose {
 // The rest pose of every node.
 std::vector<NodePose> RestPoses(const tinygltf::Model& model);
 
+// Limits of what is sampled ahead of time (beyond them a file is an error, not an
+// allocation failure): frames of a clip, node poses (frames × nodes), and vertex samples
+// (frames × vertices of one animated mesh).
+constexpr double kMaxSampledFrames = 24.0 * 600.0;
+constexpr double kMaxSampledPoses = double(1 << 20);
+constexpr double kMaxSampledVertices = double(1 << 23);
+
 // One animation clip sampled at integer time codes t = 0 .. frameCount-1 (seconds × 24).
 struct SampledAnimation {
   int frameCount = 0;

@@ -243,6 +243,11 @@ void BuildMeshPrims(BuildContext& ctx, int nodeIndex, PrimSpec* nodePrim, Siblin
             AddAttribute(meshPrim, "normals", "normal3f[]", Vec3ArrayValue("normal3f", n)),
             "vertex");
     } else {
+      if (double(ctx.animation->frameCount) * double(vertexCount) > kMaxSampledVertices)
+        throw GltfError(where + ": " + std::to_string(vertexCount) + " animated vertices over " +
+                        std::to_string(ctx.animation->frameCount) +
+                        " frames are more vertex samples than are sampled (" +
+                        std::to_string(int(kMaxSampledVertices)) + ")");
       TimeSamples pointSamples, normalSamples;
       for (int f = 0; f < ctx.animation->frameCount; ++f) {
         evaluate(ctx.animation->frames[size_t(f)][size_t(nodeIndex)].weights,

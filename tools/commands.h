@@ -3,9 +3,9 @@
 // (0 success, 1 a user error reported on stderr, 2 a usage error).
 
 namespace hds {
-int RunRender(int argc, char** argv);   // tools/render_command.cpp
-int RunInspect(int argc, char** argv);  // tools/inspect_command.cpp
-int RunPaint(int argc, char** argv);    // tools/paint_command.cpp
-int RunBench(int argc, char** argv);    // tools/bench_command.cpp
+int RunRender(int argc, char** argv);         // tools/render_command.cpp
+int RunInspect(int argc, char** argv);        // tools/inspect_command.cpp
+int RunPaint(int argc, char** argv);          // tools/paint_command.cpp
+int RunBench(int argc, char** argv);          // tools/bench_command.cpp
 int RunBenchAccuracy(int argc, char** argv);  // tools/accuracy/accuracy_command.cpp
 }  // namespace hds

@@ -48,6 +48,13 @@ inline glm::vec4 Pixel(const RenderResult& r, int x, int y) {
   return glm::vec4(p[0], p[1], p[2], p[3]);
 }
 
+// Pixels with geometry (alpha > 0).
+inline int Covered(const RenderResult& r) {
+  int n = 0;
+  for (size_t i = 3; i < r.color.size(); i += 4) n += r.color[i] > 0.0f;
+  return n;
+}
+
 // A UV sphere of `radius` at the origin as a USD Mesh prim (scheme none, exact vertex normals);
 // `extraBody` is added inside the prim (bindings, primvars).
 std::string UvSphereMesh(const std::string& name, int slices, int stacks, double radius = 1.0,

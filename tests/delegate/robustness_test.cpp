@@ -8,12 +8,6 @@
 namespace hds::test {
 namespace {
 
-int Covered(const RenderResult& r) {
-  int n = 0;
-  for (size_t i = 3; i < r.color.size(); i += 4) n += r.color[i] > 0.0f;
-  return n;
-}
-
 TEST(RenderRobustness, UnknownMaterialFallsBackWithOneWarning) {
   const std::string usda =
       "#usda 1.0\ndef Xform \"World\" {\n" +

@@ -3,12 +3,12 @@
 // tinygltf reads from files (external buffers resolve relative to them), so each input is
 // written to a temporary file first.
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-
-#include <unistd.h>
 
 #include "schemas/gltf_layer.h"
 

@@ -9,29 +9,11 @@
 #include <fstream>
 #include <set>
 
+#include "tests/gltf/gltf_sample_files.h"
 #include "tests/gltf/gltf_test_util.h"
 
 namespace hds::test {
 namespace {
-
-const char* kAllSamples[] = {
-    "AnimatedMorphCube/AnimatedMorphCube.gltf",
-    "AnimatedTriangle/AnimatedTriangle.gltf",
-    "BlenderIO_02_suzanne/02_suzanne.gltf",
-    "BlenderIO_03_all_animations/03_all_animations.gltf",
-    "BlenderIO_03_skinned_cylinder/03_skinned_cylinder.gltf",
-    "BlenderIO_23_multi_prim_vertex_attribute/23_multi_prim_vertex_attribute.gltf",
-    "Box/Box.gltf",
-    "BoxAnimated/BoxAnimated.gltf",
-    "Cameras/Cameras.gltf",
-    "Cubes_KHR_lights_punctual/Cubes.glb",
-    "Fox/Fox.glb",
-    "MorphPrimitivesTest/MorphPrimitivesTest.gltf",
-    "SimpleMorph/SimpleMorph.gltf",
-    "SimpleSkin/SimpleSkin.gltf",
-    "glTF-Validator_KHR_lights_punctual/light/valid.gltf",
-    "glTF-Validator_KHR_lights_punctual/node/valid.gltf",
-};
 
 // Every property named `name` anywhere in the layer.
 std::vector<const PropertySpec*> AllProps(const Layer& layer, const std::string& name) {
@@ -60,7 +42,7 @@ const std::vector<double>& At(const PropertySpec* p, double t) {
 }
 
 TEST(GltfSamples, EveryExternalSampleLoadsWithADefaultPrim) {
-  for (const char* sample : kAllSamples) {
+  for (const char* sample : kGltfSamples) {
     SCOPED_TRACE(sample);
     std::shared_ptr<Layer> layer = LoadClean(sample);
     ASSERT_TRUE(layer);

@@ -13,6 +13,7 @@
 
 #include "delegate/image_writer.h"
 #include "tests/delegate/render_fixture.h"
+#include "tests/gltf/gltf_sample_files.h"
 
 namespace hds::test {
 namespace {
@@ -36,13 +37,6 @@ RenderRequest Request(int w = 96, int h = 96) {
   r.wantId = true;
   r.wantNormal = true;
   return r;
-}
-
-size_t Covered(const RenderResult& r) {
-  size_t n = 0;
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) n += Pixel(r, x, y).a > 0.5f;
-  return n;
 }
 
 // Pixels whose color differs by more than a 8-bit step in any channel.
@@ -126,27 +120,8 @@ std::string WriteStage(const std::string& name, const std::string& text) {
   return path;
 }
 
-const char* kSamples[] = {
-    "AnimatedMorphCube/AnimatedMorphCube.gltf",
-    "AnimatedTriangle/AnimatedTriangle.gltf",
-    "BlenderIO_02_suzanne/02_suzanne.gltf",
-    "BlenderIO_03_all_animations/03_all_animations.gltf",
-    "BlenderIO_03_skinned_cylinder/03_skinned_cylinder.gltf",
-    "BlenderIO_23_multi_prim_vertex_attribute/23_multi_prim_vertex_attribute.gltf",
-    "Box/Box.gltf",
-    "BoxAnimated/BoxAnimated.gltf",
-    "Cameras/Cameras.gltf",
-    "Cubes_KHR_lights_punctual/Cubes.glb",
-    "Fox/Fox.glb",
-    "MorphPrimitivesTest/MorphPrimitivesTest.gltf",
-    "SimpleMorph/SimpleMorph.gltf",
-    "SimpleSkin/SimpleSkin.gltf",
-    "glTF-Validator_KHR_lights_punctual/light/valid.gltf",
-    "glTF-Validator_KHR_lights_punctual/node/valid.gltf",
-};
-
 TEST(GltfRender, EverySampleRendersWithoutError) {
-  for (const char* sample : kSamples) {
+  for (const char* sample : kGltfSamples) {
     SCOPED_TRACE(sample);
     Diagnostics diag;
     auto s = Open(Sample(sample), diag);

@@ -27,12 +27,6 @@ void ExpectFinite(const RenderResult& r) {
   for (float v : r.color) ASSERT_TRUE(std::isfinite(v));
 }
 
-int Covered(const RenderResult& r) {
-  int n = 0;
-  for (size_t i = 3; i < r.color.size(); i += 4) n += r.color[i] > 0.0f;
-  return n;
-}
-
 // A sphere and an orthographic camera, both offset by `origin`.
 std::string OffsetScene(double origin) {
   const std::string t = "(" + std::to_string(origin) + ", 0, 0)";

@@ -5,8 +5,6 @@
 // HDS_BENCH_RES (e.g. 960x540) overrides the resolution.
 #include <benchmark/benchmark.h>
 
-#include "tools/bench/bench_stats.h"
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -16,6 +14,7 @@
 #include "delegate/render_index.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/stage.h"
+#include "tools/bench/bench_stats.h"
 
 namespace hds {
 namespace {
@@ -55,7 +54,6 @@ struct EdgeBenchScene {
     return stage && renderDelegate;
   }
 };
-
 
 // samples 0: the exact method.
 void EdgeFrame(benchmark::State& state, int samples) {

@@ -8,8 +8,6 @@
 // HDS_BENCH_RES (e.g. 960x540) overrides the resolution.
 #include <benchmark/benchmark.h>
 
-#include "tools/bench/bench_stats.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +20,7 @@
 #include "delegate/render_index.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/stage.h"
+#include "tools/bench/bench_stats.h"
 
 #ifndef HDS_SHARED_DIR
 #define HDS_SHARED_DIR "../shared"
@@ -36,7 +35,6 @@ using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
-
 
 void GltfFoxStageOpen(benchmark::State& state) {
   for (auto _ : state) {

@@ -4,8 +4,6 @@
 // rendered alternately in one loop at 1920×1080 (HDS_BENCH_RES overrides), medians reported.
 #include <benchmark/benchmark.h>
 
-#include "tools/bench/bench_stats.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +17,7 @@
 #include "delegate/render_index.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/stage.h"
+#include "tools/bench/bench_stats.h"
 
 namespace hds {
 namespace {
@@ -46,7 +45,6 @@ struct OffsetScene {
   }
 };
 
-
 void OffsetsVsNone(benchmark::State& state) {
   std::string error;
   static std::unique_ptr<RenderDelegate> rd = RenderDelegate::Create(&error);
@@ -55,11 +53,12 @@ void OffsetsVsNone(benchmark::State& state) {
   // The same stage with every offset primvar blocked.
   const std::string blocked =
       (std::filesystem::temp_directory_path() / "hds_bench_offsets_blocked.usda").string();
-  std::ofstream(blocked) << "#usda 1.0\n(\n  subLayers = [@" << source << "@]\n)\n"
-                         << "over \"World\" {\n"
-                         << "  over \"Keyed\" { float[] primvars:stylized:diffuseOffset = None\n"
-                         << "    float[] primvars:stylized:diffuseOffset.timeSamples = { 1: None } }\n"
-                         << "  over \"Posed\" { rel stylized:poseLight = None }\n}\n";
+  std::ofstream(blocked)
+      << "#usda 1.0\n(\n  subLayers = [@" << source << "@]\n)\n"
+      << "over \"World\" {\n"
+      << "  over \"Keyed\" { float[] primvars:stylized:diffuseOffset = None\n"
+      << "    float[] primvars:stylized:diffuseOffset.timeSamples = { 1: None } }\n"
+      << "  over \"Posed\" { rel stylized:poseLight = None }\n}\n";
   OffsetScene with(source), without(blocked);
   if (!with.stage || !without.stage) return state.SkipWithError("cannot open offsets_demo");
   RenderRequest request;

@@ -7,8 +7,6 @@
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
 
-#include "tools/bench/bench_stats.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +18,7 @@
 #include "delegate/render_index.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/stage.h"
+#include "tools/bench/bench_stats.h"
 
 namespace hds {
 namespace {
@@ -82,8 +81,6 @@ RenderRequest Request(bool lambert) {
   r.bareLambert = lambert;
   return r;
 }
-
-
 
 void DemoCelVsLambert(benchmark::State& state) {
   BenchScene& scene = BenchScene::Get();

@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+# Sanitizer builds: ctest exports the ASan/UBSan/LSan options (and the Mesa leak suppressions)
+# to every test it runs; see tests/sanitizer/sanitizer_env.cmake.in.
+if(HDS_SANITIZE)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/sanitizer_env.cmake.in
+    ${CMAKE_BINARY_DIR}/sanitizer_env.cmake @ONLY)
+  set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_BINARY_DIR}/sanitizer_env.cmake)
+endif()
+
 # hds_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l1 l2])
 # One GoogleTest executable registered with ctest; tests run from the source root so they can
 # reach stages/ and ../shared by relative path (HDS_SOURCE_DIR / HDS_SHARED_DIR also defined).

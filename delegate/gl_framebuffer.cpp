@@ -234,26 +234,32 @@ void GlFramebuffer::ClearDepth(float depth) const {
   glDepthMask(depthMask);
 }
 
-bool GlFramebuffer::ReadPixels(int attachment, GLenum format, GLenum type,
-                               std::vector<uint8_t>* out, std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = "ReadPixels: " + message;
-    return false;
-  };
-  if (!fbo_) return fail("framebuffer not created");
+bool GlFramebuffer::Fail(std::string* error, const std::string& message) {
+  if (error) *error = "ReadPixels: " + message;
+  return false;
+}
+
+size_t GlFramebuffer::ReadSize(int attachment, GLenum format, GLenum type,
+                               std::string* error) const {
+  if (!fbo_) return Fail(error, "framebuffer not created"), 0;
   const bool depth = attachment == kDepthAttachment;
   if (depth ? !depth_ : (attachment < 0 || attachment >= ColorCount()))
-    return fail("no attachment " + std::to_string(attachment) + " (framebuffer has " +
-                std::to_string(ColorCount()) + " color attachments" +
-                (depth_ ? " and depth)" : ")"));
+    return Fail(error, "no attachment " + std::to_string(attachment) + " (framebuffer has " +
+                           std::to_string(ColorCount()) + " color attachments" +
+                           (depth_ ? " and depth)" : ")")),
+           0;
   if (depth != (format == GL_DEPTH_COMPONENT))
-    return fail("format " + GlEnumName(format) + " does not match the attachment");
+    return Fail(error, "format " + GlEnumName(format) + " does not match the attachment"), 0;
   const int pixelBytes = ComponentCount(format) * ComponentBytes(type);
   if (pixelBytes == 0)
-    return fail("unsupported format/type " + GlEnumName(format) + "/" + GlEnumName(type));
+    return Fail(error, "unsupported format/type " + GlEnumName(format) + "/" + GlEnumName(type)),
+           0;
+  return size_t(width_) * height_ * pixelBytes;
+}
 
-  const size_t rowBytes = size_t(width_) * pixelBytes;
-  out->assign(rowBytes * height_, 0);
+bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* data,
+                             size_t bytes, std::string* error) const {
+  const bool depth = attachment == kDepthAttachment;
   GLint previousRead = 0, previousPackBuffer = 0, previousAlignment = 4;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
   glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &previousPackBuffer);
@@ -263,20 +269,22 @@ bool GlFramebuffer::ReadPixels(int attachment, GLenum format, GLenum type,
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (!depth) glNamedFramebufferReadBuffer(fbo_, GLenum(GL_COLOR_ATTACHMENT0 + attachment));
-  glReadnPixels(0, 0, width_, height_, format, type, GLsizei(out->size()), out->data());
+  glReadnPixels(0, 0, width_, height_, format, type, GLsizei(bytes), data);
   const GLenum glError = glGetError();
   glPixelStorei(GL_PACK_ALIGNMENT, previousAlignment);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, previousPackBuffer);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, previousRead);
   if (glError != GL_NO_ERROR)
-    return fail("glReadPixels(" + GlEnumName(format) + ", " + GlEnumName(type) + ") of " +
-                (depth ? std::string("depth") : GlEnumName(formats_[attachment])) +
-                " failed: " + GlEnumName(glError));
+    return Fail(error, "glReadPixels(" + GlEnumName(format) + ", " + GlEnumName(type) + ") of " +
+                           (depth ? std::string("depth") : GlEnumName(formats_[attachment])) +
+                           " failed: " + GlEnumName(glError));
   // GL returns the bottom row first; callers and image files want the top row first.
+  const size_t rowBytes = bytes / size_t(height_);
   std::vector<uint8_t> row(rowBytes);
+  uint8_t* pixels = static_cast<uint8_t*>(data);
   for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
-    uint8_t* a = out->data() + size_t(top) * rowBytes;
-    uint8_t* b = out->data() + size_t(bottom) * rowBytes;
+    uint8_t* a = pixels + size_t(top) * rowBytes;
+    uint8_t* b = pixels + size_t(bottom) * rowBytes;
     std::memcpy(row.data(), a, rowBytes);
     std::memcpy(a, b, rowBytes);
     std::memcpy(b, row.data(), rowBytes);

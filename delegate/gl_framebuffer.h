@@ -54,21 +54,25 @@ class GlFramebuffer {
   // Reads an attachment (or kDepthAttachment) as `format`/`type` (e.g. GL_RGBA/GL_FLOAT,
   // GL_RED_INTEGER/GL_UNSIGNED_INT, GL_DEPTH_COMPONENT/GL_FLOAT) into `out`, tightly packed,
   // rows top-down (row 0 is the top of the image, unlike glReadPixels). False with `error` for
-  // an unknown attachment, a format/type this does not size, or a GL error.
-  bool ReadPixels(int attachment, GLenum format, GLenum type, std::vector<uint8_t>* out,
-                  std::string* error) const;
+  // an unknown attachment, a format/type this does not size, a GL error, or a `T` that does not
+  // divide the pixel size. A vector that already has the frame's size is reused as it is: no
+  // allocation, no zero-fill (a 1080p RGBA32F frame is 33 MB).
   template <class T>
   bool ReadPixels(int attachment, GLenum format, GLenum type, std::vector<T>* out,
                   std::string* error) const {
-    std::vector<uint8_t> bytes;
-    if (!ReadPixels(attachment, format, type, &bytes, error)) return false;
-    out->resize(bytes.size() / sizeof(T));
-    std::copy(bytes.begin(), bytes.begin() + out->size() * sizeof(T),
-              reinterpret_cast<uint8_t*>(out->data()));
-    return true;
+    const size_t bytes = ReadSize(attachment, format, type, error);
+    if (bytes == 0) return false;
+    if (bytes % sizeof(T) != 0) return Fail(error, "pixel size is not a multiple of the element");
+    out->resize(bytes / sizeof(T));
+    return ReadInto(attachment, format, type, out->data(), bytes, error);
   }
 
  private:
+  // The byte size of a read of `attachment` as `format`/`type`; 0 with `error` when it cannot be.
+  size_t ReadSize(int attachment, GLenum format, GLenum type, std::string* error) const;
+  bool ReadInto(int attachment, GLenum format, GLenum type, void* data, size_t bytes,
+                std::string* error) const;
+  static bool Fail(std::string* error, const std::string& message);
   void Release();
 
   GLuint fbo_ = 0;

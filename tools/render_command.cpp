@@ -173,6 +173,7 @@ nlohmann::json StatsJson(const FrameStats& s) {
           {"refinedMeshes", s.refinedMeshes},
           {"evaluatedMeshes", s.evaluatedMeshes},
           {"uploadedBytes", s.uploadedBytes},
+          {"compiledPrograms", s.compiledPrograms},
           {"ms", ms}};
 }
 
@@ -229,6 +230,7 @@ int RunRender(int argc, char** argv) {
 
   nlohmann::json statsFrames = nlohmann::json::array();
   size_t reported = 0;
+  RenderResult result;  // kept across frames: its image buffers are reused, not reallocated
   for (double frame : frames) {
     if (gInterrupted) {
       std::fprintf(stderr, "hdstylized render: interrupted; frames written so far are complete\n");
@@ -240,7 +242,6 @@ int RunRender(int argc, char** argv) {
     index.SetTime(frame);
     index.Sync(o.subdiv, stats);
 
-    RenderResult result;
     const bool rendered =
         renderDelegate->Render(index, sceneDelegate, o.request, stats, &result, frameDiag);
     // New diagnostics of this frame go out as they happen.

@@ -202,6 +202,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   }
   const bool edge = frame.edgeField && material.usesEdgeField();
   if (edge) defines.push_back("HDS_EDGE_FIELD");
+  for (std::string& d : material.VariantDefines(frame.lights)) defines.push_back(std::move(d));
   const GlProgram* program =
       shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
   if (!program) return nullptr;
@@ -335,6 +336,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
   frame.edgeSettings = settings.edge;
 
+  const size_t programsBefore = shaders_->size();
   auto start = Clock::now();
   UploadMeshes(index, stats);
   stats.AddTime("upload", FinishAndMeasure(start));
@@ -416,6 +418,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   result->primPaths.clear();
   for (const auto& [path, mesh] : index.meshes()) result->primPaths.push_back(path);
   stats.AddTime("readback", FinishAndMeasure(start));
+  stats.compiledPrograms = int(shaders_->size() - programsBefore);
   return true;
 }
 

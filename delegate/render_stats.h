@@ -14,6 +14,7 @@ struct FrameStats {
   std::vector<std::string> refinedMeshes;    // topology refinement ran
   std::vector<std::string> evaluatedMeshes;  // points or primvars re-evaluated
   size_t uploadedBytes = 0;
+  int compiledPrograms = 0;  // shading programs compiled (a new material or light setup)
   std::vector<std::pair<std::string, double>> ms;  // phase -> milliseconds, in order
 
   void AddTime(const std::string& phase, double milliseconds) {

@@ -1,5 +1,6 @@
 #include "delegate/sprim_material.h"
 
+#include "delegate/shader_variant.h"
 #include "delegate/shading_uniforms.h"
 
 namespace hds {
@@ -64,6 +65,14 @@ float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
   const float thickness =
       IsLitSphere() ? material_.litSphere.edgeThickness : material_.toon.edgeThickness;
   return sl::hdsEdgeWidthPixels(thickness, imageHeight);
+}
+
+std::vector<std::string> MaterialPrim::VariantDefines(
+    const std::vector<sl::ShadingLight>& lights) const {
+  if (IsLitSphere()) return {};
+  std::vector<std::string> defines = LightVariantDefines(lights);
+  for (std::string& d : ToonVariantDefines(toonParams_)) defines.push_back(std::move(d));
+  return defines;
 }
 
 void MaterialPrim::SetUniforms(const GlProgram& program,

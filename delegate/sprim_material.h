@@ -33,6 +33,9 @@ class MaterialPrim {
   // The edge field width in pixels for an image `imageHeight` lines high.
   float EdgeWidthPixels(float imageHeight) const;
 
+  // The #defines of this material's shading program for `lights` (delegate/shader_variant.h).
+  std::vector<std::string> VariantDefines(const std::vector<sl::ShadingLight>& lights) const;
+
   // Material and light uniforms of the shading program.
   void SetUniforms(const GlProgram& program, const std::vector<sl::ShadingLight>& lights) const;
 

@@ -30,6 +30,44 @@ struct ShadingLight {
   bool straightAutoOrient;
 };
 
+// The code paths a light needs, as bits: a shading program compiled for a set of lights
+// (delegate/shader_variant.h) keeps only those, so a software rasterizer, which runs both sides
+// of every branch, does not pay for cones, point lights or straight lighting nobody uses.
+const int HDS_LIGHT_FEATURE_SPHERE = 1;
+const int HDS_LIGHT_FEATURE_CONE = 2;
+const int HDS_LIGHT_FEATURE_STRAIGHT = 4;
+const int HDS_LIGHT_FEATURE_AUTO_ORIENT = 8;
+
+HDS_FN int hdsLightFeatures(ShadingLight light) {
+  int features = 0;
+  if (light.type == HDS_LIGHT_SPHERE) {
+    features |= HDS_LIGHT_FEATURE_SPHERE;
+  }
+  if (light.hasCone) {
+    features |= HDS_LIGHT_FEATURE_CONE;
+  }
+  if (light.straightAmount > 0.0f) {
+    features |= HDS_LIGHT_FEATURE_STRAIGHT;
+    if (light.straightAutoOrient) {
+      features |= HDS_LIGHT_FEATURE_AUTO_ORIENT;
+    }
+  }
+  return features;
+}
+
+// `light` with the facts `features` states taken from them: with features =
+// hdsLightFeatures(light) the light is unchanged, and with a compile-time constant the compiler
+// folds every branch on them.
+HDS_FN ShadingLight hdsLightWithFeatures(ShadingLight light, int features) {
+  light.type = (features & HDS_LIGHT_FEATURE_SPHERE) != 0 ? HDS_LIGHT_SPHERE : HDS_LIGHT_DISTANT;
+  light.hasCone = (features & HDS_LIGHT_FEATURE_CONE) != 0;
+  if ((features & HDS_LIGHT_FEATURE_STRAIGHT) == 0) {
+    light.straightAmount = 0.0f;
+  }
+  light.straightAutoOrient = (features & HDS_LIGHT_FEATURE_AUTO_ORIENT) != 0;
+  return light;
+}
+
 // color × intensity × 2^exposure: no π, no distance falloff (a white light of intensity 1 shows
 // the ramp colors exactly).
 HDS_FN vec3 hdsLightRadiance(vec3 color, float intensity, float exposure) {

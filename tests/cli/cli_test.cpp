@@ -281,7 +281,8 @@ TEST_F(Cli, FramesWithAovsAndStats) {
   for (int f = 0; f < 3; ++f) {
     const nlohmann::json& fr = stats["frames"][f];
     for (const char* key :
-         {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes", "ms"})
+         {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes", "compiledPrograms",
+          "ms"})
       EXPECT_TRUE(fr.contains(key)) << key;
     EXPECT_EQ(fr["frame"].get<double>(), f + 1.0);
     EXPECT_FALSE(fr["passes"].empty());
@@ -292,6 +293,11 @@ TEST_F(Cli, FramesWithAovsAndStats) {
   EXPECT_TRUE(stats["frames"][1]["refinedMeshes"].empty());
   EXPECT_GT(stats["frames"][0]["uploadedBytes"].get<size_t>(),
             stats["frames"][1]["uploadedBytes"].get<size_t>());
+  // Shading programs are compiled for the materials and light setup once; a moving light or a
+  // breathing mesh compiles nothing new.
+  EXPECT_GT(stats["frames"][0]["compiledPrograms"].get<int>(), 0);
+  EXPECT_EQ(stats["frames"][1]["compiledPrograms"].get<int>(), 0);
+  EXPECT_EQ(stats["frames"][2]["compiledPrograms"].get<int>(), 0);
 }
 
 TEST_F(Cli, InspectPrintsThePrimTree) {

@@ -60,13 +60,13 @@ struct Frame {
   Diagnostics diag;
   SceneDelegate sceneDelegate;
   RenderIndex index;
+  RenderResult result;  // reused across frames, as `hdstylized render` does
   explicit Frame(const Stage& stage) : sceneDelegate(stage, diag), index(sceneDelegate) {
     index.Populate();
   }
   bool Render(RenderDelegate& rd, double time, const RenderRequest& request,
               FrameStats* out = nullptr) {
     FrameStats stats;
-    RenderResult result;
     index.SetTime(time);
     index.Sync(-1, stats);
     const bool ok = rd.Render(index, sceneDelegate, request, stats, &result, diag);
@@ -89,11 +89,13 @@ void DemoCelVsLambert(benchmark::State& state) {
   const double start = scene.stage->timeRange().startTimeCode;
   frame.Render(*scene.renderDelegate, start, Request(false));
   frame.Render(*scene.renderDelegate, start, Request(true));
-  std::vector<double> celPass, lambertPass, celFrame, lambertFrame;
+  std::vector<double> celPass, lambertPass, celFrame, lambertFrame, celCpu, lambertCpu;
   for (auto _ : state) {
     for (bool lambert : {false, true}) {
       FrameStats stats;
+      const double cpuStart = ProcessCpuMs();
       frame.Render(*scene.renderDelegate, start, Request(lambert), &stats);
+      (lambert ? lambertCpu : celCpu).push_back(ProcessCpuMs() - cpuStart);
       (lambert ? lambertPass : celPass).push_back(stats.PhaseMs(lambert ? "lambert" : "shade"));
       (lambert ? lambertFrame : celFrame).push_back(stats.TotalMs());
     }
@@ -104,6 +106,13 @@ void DemoCelVsLambert(benchmark::State& state) {
   state.counters["cel_frame_ms"] = Median(celFrame);
   state.counters["lambert_frame_ms"] = Median(lambertFrame);
   state.counters["frame_ratio"] = Median(celFrame) / std::max(1e-9, Median(lambertFrame));
+  // Each iteration's cel / Lambert CPU time, paired: the steadiest figure on a loaded machine.
+  std::vector<double> cpuRatio;
+  for (size_t i = 0; i < celCpu.size(); ++i)
+    cpuRatio.push_back(celCpu[i] / std::max(1e-9, lambertCpu[i]));
+  state.counters["frame_cpu_ratio"] = Median(cpuRatio);
+  state.counters["cel_cpu_ms"] = Median(celCpu);
+  state.counters["lambert_cpu_ms"] = Median(lambertCpu);
 }
 
 // Per iteration a fresh render index renders its first frame (refinement, uploads), then a
@@ -134,7 +143,7 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
 }
 
 BENCHMARK(DemoFirstVsLightOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(DemoCelVsLambert)->Unit(benchmark::kMillisecond)->Iterations(9);
+BENCHMARK(DemoCelVsLambert)->Unit(benchmark::kMillisecond)->Iterations(15);
 
 }  // namespace
 }  // namespace hds

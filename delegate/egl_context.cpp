@@ -5,11 +5,58 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <sstream>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define HDS_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HDS_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifdef HDS_ADDRESS_SANITIZER
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace hds {
 namespace {
+
+// Live contexts per display: EGL returns one display per device, shared by every renderer of
+// the process, so only its last user may terminate it.
+std::map<EGLDisplay, int>& DisplayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+
+void TerminateIfUnused(EGLDisplay display) {
+  if (!DisplayUsers().count(display)) eglTerminate(display);
+}
+
+#ifdef HDS_ADDRESS_SANITIZER
+// Sanitizer builds only. LeakSanitizer scans memory at exit, after eglTerminate (or Mesa's own
+// atexit handler) has dlclose()d the GL driver: whatever the driver's globals still pointed to
+// then looks leaked, allocated from code that no longer has a name (2 x 56 bytes in every
+// process that drew on llvmpipe, Mesa 22.3). Marking the loaded driver RTLD_NODELETE keeps its
+// globals mapped and scanned, so the leak check stays exact without suppressing anything.
+void KeepGlDriverLoaded() {
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        const char* name = info->dlpi_name;
+        if (name && (std::strstr(name, "_dri.so") || std::strstr(name, "libgallium")))
+          static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+      },
+      &drivers);
+  // The handles stay open on purpose: RTLD_NOLOAD only takes a reference to what is loaded.
+  for (const std::string& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+#else
+void KeepGlDriverLoaded() {}
+#endif
 
 bool HasExtension(const char* extensions, const char* name) {
   if (!extensions) return false;
@@ -153,7 +200,7 @@ std::unique_ptr<EglContext> EglContext::Create(std::string* error) {
     auto fail = [&](EGLDisplay display, const char* what) {
       log << "  " << c.platformName << " [" << c.description << "]: " << what << " failed ("
           << EglErrorName(eglGetError()) << ")\n";
-      if (display != EGL_NO_DISPLAY) eglTerminate(display);
+      if (display != EGL_NO_DISPLAY) TerminateIfUnused(display);
     };
     EGLDisplay display = eglGetPlatformDisplayEXT(c.platform, c.native, nullptr);
     if (display == EGL_NO_DISPLAY) {
@@ -165,6 +212,7 @@ std::unique_ptr<EglContext> EglContext::Create(std::string* error) {
       fail(EGL_NO_DISPLAY, "eglInitialize");
       continue;
     }
+    KeepGlDriverLoaded();
     if (!eglBindAPI(EGL_OPENGL_API)) {
       fail(display, "eglBindAPI(EGL_OPENGL_API)");
       continue;
@@ -173,7 +221,7 @@ std::unique_ptr<EglContext> EglContext::Create(std::string* error) {
     if (!HasExtension(displayExtensions, "EGL_KHR_surfaceless_context")) {
       log << "  " << c.platformName << " [" << c.description
           << "]: EGL_KHR_surfaceless_context missing\n";
-      eglTerminate(display);
+      TerminateIfUnused(display);
       continue;
     }
     EGLConfig config = EGL_NO_CONFIG_KHR;
@@ -207,6 +255,7 @@ std::unique_ptr<EglContext> EglContext::Create(std::string* error) {
     std::unique_ptr<EglContext> result(new EglContext());
     result->display_ = display;
     result->context_ = context;
+    ++DisplayUsers()[display];
     result->platform_ = c.platformName;
     result->softwareDevice_ = c.software;
     GLint major = 0, minor = 0, profile = 0;
@@ -236,11 +285,16 @@ std::unique_ptr<EglContext> EglContext::Create(std::string* error) {
 }
 
 EglContext::~EglContext() {
-  if (display_) {
+  if (!display_) return;
+  if (eglGetCurrentContext() == context_)
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context_) eglDestroyContext(display_, context_);
+  if (context_) eglDestroyContext(display_, context_);
+  // EGL hands every context of a device the same display: terminating it while another
+  // renderer of this process still uses it would pull that renderer's context away.
+  if (--DisplayUsers()[display_] <= 0) {
+    DisplayUsers().erase(display_);
     eglTerminate(display_);
-    eglReleaseThread();
+    if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
   }
 }
 

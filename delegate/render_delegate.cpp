@@ -82,7 +82,9 @@ std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
 }
 
 RenderDelegate::~RenderDelegate() {
-  // GL objects go before the context that owns them.
+  // GL objects go before the context that owns them, deleted in it (another renderer's context
+  // may be current).
+  if (context_) context_->MakeCurrent(nullptr);
   textures_.clear();
   geometryBuffer_ = GlFramebuffer();
   shadeTarget_ = GlFramebuffer();
@@ -336,6 +338,11 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
   frame.edgeSettings = settings.edge;
 
+  std::string contextError;
+  if (!context_->MakeCurrent(&contextError)) {  // one process may hold several renderers
+    diag.Error({}, "cannot make the GL context current: " + contextError);
+    return false;
+  }
   const size_t programsBefore = shaders_->size();
   auto start = Clock::now();
   UploadMeshes(index, stats);

@@ -83,6 +83,26 @@ TEST(EglContext, CanBeCreatedAgainAfterDestruction) {
   }
 }
 
+// Two renderers in one process share the device's EGL display: the first going away must not
+// take the second's context with it (it used to eglTerminate the shared display).
+TEST(EglContext, AContextOutlivesAnotherOnTheSameDevice) {
+  ScopedPlatform platform(nullptr);
+  std::string error;
+  auto survivor = EglContext::Create(&error);
+  ASSERT_NE(survivor, nullptr) << error;
+  {
+    auto other = EglContext::Create(&error);
+    ASSERT_NE(other, nullptr) << error;
+    ASSERT_TRUE(other->MakeCurrent(&error)) << error;
+  }
+  ASSERT_TRUE(survivor->MakeCurrent(&error)) << error;
+  EXPECT_NE(glGetString(GL_VERSION), nullptr);
+  GLuint buffer = 0;
+  glCreateBuffers(1, &buffer);
+  EXPECT_NE(buffer, 0u) << "the surviving context still creates objects";
+  glDeleteBuffers(1, &buffer);
+}
+
 TEST(EglContext, UnknownPlatformOverrideIsAnError) {
   ScopedPlatform platform("x11");
   std::string error;

@@ -1,7 +1,8 @@
 // Rendering benchmarks on the demo stage at 1920×1080, each pair measured side by side in one
 // loop (so machine load hits both alike), reporting medians (ms, from FrameStats) and ratios:
-// - DemoFirstVsLightOnly: a fresh render index's first frame (refinement, uploads, shader
-//   compiles) against a frame in which only the lights changed (target: ratio ≥ 3);
+// - DemoFirstVsLightOnly: the first frame of a fresh renderer and render index (refinement,
+//   uploads, program compiles) against a frame in which only the lights changed (target:
+//   ratio ≥ 3);
 // - DemoCelVsLambert: the steady frame with full cel shading against a bare Lambert shader
 //   over the same geometry (target: cel ≤ 1.3× Lambert).
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
@@ -70,6 +71,8 @@ struct Frame {
     index.SetTime(time);
     index.Sync(-1, stats);
     const bool ok = rd.Render(index, sceneDelegate, request, stats, &result, diag);
+    if (!ok)
+      for (const Diagnostic& d : diag.Errors()) std::fprintf(stderr, "%s\n", d.Format().c_str());
     if (out) *out = stats;
     return ok;
   }
@@ -115,28 +118,39 @@ void DemoCelVsLambert(benchmark::State& state) {
   state.counters["lambert_cpu_ms"] = Median(lambertCpu);
 }
 
-// Per iteration a fresh render index renders its first frame (refinement, uploads), then a
-// frame in which only the lights changed.
+// Per iteration a fresh renderer (no compiled programs, no textures, no targets) and render
+// index render the first frame of the sequence (refinement, uploads, program compiles), then a
+// frame in which only the lights changed. Creating the GL context is not part of either frame.
 void DemoFirstVsLightOnly(benchmark::State& state) {
   BenchScene& scene = BenchScene::Get();
   if (!scene.Ok(state)) return;
   const double start = scene.stage->timeRange().startTimeCode;
-  std::vector<double> first, lightOnly, firstPrep, lightOnlyPrep;
+  std::vector<double> first, lightOnly, firstPrep, lightOnlyPrep, firstCpu, lightOnlyCpu;
   for (auto _ : state) {
+    std::string error;
+    auto renderer = RenderDelegate::Create(&error);
+    if (!renderer) return state.SkipWithError(error.c_str());
     Frame frame(*scene.stage);
     FrameStats stats;
-    frame.Render(*scene.renderDelegate, start, Request(false), &stats);
+    double cpuStart = ProcessCpuMs();
+    frame.Render(*renderer, start, Request(false), &stats);
+    firstCpu.push_back(ProcessCpuMs() - cpuStart);
     first.push_back(stats.TotalMs());
     firstPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
     for (const auto& [path, light] : frame.index.lights())
       frame.index.changeTracker().MarkDirty(path, Dirty::Params);
-    frame.Render(*scene.renderDelegate, start, Request(false), &stats);
+    cpuStart = ProcessCpuMs();
+    frame.Render(*renderer, start, Request(false), &stats);
+    lightOnlyCpu.push_back(ProcessCpuMs() - cpuStart);
     lightOnly.push_back(stats.TotalMs());
     lightOnlyPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
   }
   state.counters["first_frame_ms"] = Median(first);
   state.counters["light_only_ms"] = Median(lightOnly);
   state.counters["ratio"] = Median(first) / std::max(1e-9, Median(lightOnly));
+  state.counters["first_cpu_ms"] = Median(firstCpu);
+  state.counters["light_only_cpu_ms"] = Median(lightOnlyCpu);
+  state.counters["cpu_ratio"] = Median(firstCpu) / std::max(1e-9, Median(lightOnlyCpu));
   // What change tracking saves: the scene work before drawing (sync + upload).
   state.counters["first_sync_upload_ms"] = Median(firstPrep);
   state.counters["light_only_sync_upload_ms"] = Median(lightOnlyPrep);

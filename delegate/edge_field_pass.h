@@ -4,10 +4,13 @@
 // widest field any material asks for; each material's shader turns it into
 // E = max(0, 1 - d_E / w) with its own width (Eq. 5.10). Two methods: the thesis's sparse
 // sampling with M samples, and an exact separable distance transform over the dissimilarity
-// seeds (pixels with a dissimilar 4-neighbour), windowed to the width.
+// seeds (pixels with a dissimilar 4-neighbour), windowed to the width. Every pass runs only
+// inside the rectangle the edge materials can cover, grown by the field's reach; the rest of
+// the field is cleared to "nothing in reach".
 
 #include <string>
 
+#include "delegate/edge_field_bounds.h"
 #include "delegate/gl_framebuffer.h"
 #include "delegate/image_pass.h"
 #include "delegate/render_request.h"
@@ -19,14 +22,20 @@ namespace hds {
 class EdgeFieldPass {
  public:
   // geometry: RGBA32F (view normal, view depth); material: R32F (id, -1 = background).
-  // Leaves d_E (R32F, pixels; widthPixels + 1 where nothing is in reach) in distance(). The
-  // sparse method skips background pixels (no material reads d_E there): widthPixels + 1.
-  // Returns false with `error` when a program fails.
+  // Leaves d_E (R32F, pixels; widthPixels + 1 where nothing is in reach, ceil(widthPixels) + 1
+  // for the exact method) in distance(). The sparse method skips background pixels (no material
+  // reads d_E there): widthPixels + 1. `needed`: the pixels whose d_E is read (window
+  // coordinates; EdgeMaterialRect). d_E is the whole-frame field's exactly inside `needed` grown
+  // by ceil(widthPixels) + 1 (so every pixel of the band, background included, around what is
+  // read), "nothing in reach" outside. Returns false with `error` when a program fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
-           int width, int height, float widthPixels, const EdgeFieldSettings& settings,
-           EdgeFieldMethod method, int samples, std::string* error);
+           int width, int height, float widthPixels, const PixelRect& needed,
+           const EdgeFieldSettings& settings, EdgeFieldMethod method, int samples,
+           std::string* error);
   GLuint distance() const { return field_.ColorTexture(0); }
   const GlFramebuffer& distanceTarget() const { return field_; }
+  // The rectangle the last Run computed d_E in (window coordinates).
+  const PixelRect& fieldRect() const { return fieldRect_; }
   // Names of the GPU passes the last Run executed.
   const std::vector<std::string>& passNames() const { return passNames_; }
 
@@ -34,6 +43,7 @@ class EdgeFieldPass {
   bool Ensure(GlFramebuffer& fb, int width, int height, std::string* error);
   GlFramebuffer seeds_, rows_, field_;
   std::vector<std::string> passNames_;
+  PixelRect fieldRect_;
 };
 
 }  // namespace hds

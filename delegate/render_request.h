@@ -21,6 +21,9 @@ struct RenderRequest {
   // Replace every material with a bare Lambert shader (benchmarks: the cost of cel shading
   // against the plainest pass over the same geometry).
   bool bareLambert = false;
+  // Compute the edge field over the whole frame instead of only around the materials that read
+  // it (checks that the clipping changes nothing).
+  bool edgeFieldWholeFrame = false;
 };
 
 // AOVs of one frame, rows top-down, linear color.
@@ -31,7 +34,9 @@ struct RenderResult {
   std::vector<float> normal;    // world-space unit normal, 3 per pixel
   std::vector<float> id;        // 1 + index of the drawn prim in RenderResult::primPaths; 0 = none
   std::vector<float> position;  // world-space surface position, 3 per pixel (picking)
-  std::vector<float> edgeDistance;  // d_E in pixels, when the edge field ran without supersampling
+  // d_E in pixels, when the edge field ran without supersampling: exact around the materials that
+  // use it (their screen rectangle grown by the field's reach), "nothing in reach" elsewhere.
+  std::vector<float> edgeDistance;
   std::vector<std::string> primPaths;
 };
 

@@ -604,6 +604,142 @@ TEST_F(EdgeEnhancement, GpuColorMatchesTheCpuReferenceFromTheAovs) {
   EXPECT_LT(nearThreshold, compared / 10);
 }
 
+// 7. The field passes run only around the edge material's meshes (EdgeMaterialRect, grown by
+// the field's reach): a small cube (edge material) beside a ball (material without edges), at a
+// border, partly off screen, supersampled, and under a perspective camera with box corners
+// behind the eye. The clipped frame must shade exactly as the whole-frame field does.
+struct ClipCase {
+  const char* name;
+  glm::dvec3 translate;
+  double scale;
+  bool perspective;
+  int supersample;
+};
+
+double WidthPixelsAt(int res) { return kThickness * res / 1080.0; }
+
+std::string ClipStage(const ClipCase& c) {
+  std::string s = CubeStage(-100.0);
+  std::ostringstream ops;
+  ops << "double3 xformOp:translate = (" << c.translate.x << ", " << c.translate.y << ", "
+      << c.translate.z << ")\n  float3 xformOp:scale = (" << c.scale << ", " << c.scale << ", "
+      << c.scale << ")\n  float3 xformOp:rotateXYZ = (30, -40, 0)\n"
+      << "  uniform token[] xformOpOrder = [\"xformOp:translate\", \"xformOp:scale\", "
+         "\"xformOp:rotateXYZ\"]";
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+  };
+  replace(
+      "float3 xformOp:rotateXYZ = (30, -40, 0)\n  uniform token[] xformOpOrder = "
+      "[\"xformOp:rotateXYZ\"]",
+      ops.str());
+  if (c.perspective)
+    replace(OrthoCamera(2.4),
+            "def Camera \"Cam\" {\n  float focalLength = 18\n  float horizontalAperture = 20.955\n"
+            "  float verticalAperture = 20.955\n  float2 clippingRange = (0.1, 100)\n"
+            "  double3 xformOp:translate = (0, 0, 5)\n"
+            "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n}\n");
+  replace("def Scope \"Looks\" {\n",
+          UvSphereMesh("Ball", 24, 12, 0.3,
+                       "  double3 xformOp:translate = (0.7, -0.7, 0)\n"
+                       "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n"
+                       "  rel material:binding = </World/Looks/Plain>\n") +
+              "def Scope \"Looks\" {\n" + ToonAt("Plain", 0.5));
+  return s;
+}
+
+TEST(EdgeFieldClipping, ClippedFieldShadesExactlyAsTheWholeFrameField) {
+  const ClipCase cases[] = {
+      {"small, centre left", {-0.55, 0.3, 0}, 0.35, false, 1},
+      {"at the top left border", {-1.05, 1.05, 0}, 0.35, false, 1},
+      {"partly off the right edge", {1.2, 0.2, 0}, 0.5, false, 1},
+      {"at the bottom border, supersampled", {-0.3, -1.1, 0}, 0.4, false, 2},
+      {"perspective, partly off screen", {2.6, 0.8, 0}, 0.8, true, 1},
+      {"perspective, corners behind the eye", {0.7, 0.0, 4.3}, 1.0, true, 1},
+  };
+  constexpr int res = 128;
+  for (const ClipCase& c : cases) {
+    for (EdgeFieldMethod method : {EdgeFieldMethod::Exact, EdgeFieldMethod::Sparse}) {
+      SCOPED_TRACE(std::string(c.name) +
+                   (method == EdgeFieldMethod::Exact ? ", exact" : ", sparse M = 16"));
+      Diagnostics diag;
+      auto stage = Open(ClipStage(c), diag);
+      ASSERT_TRUE(stage);
+      RenderRequest request;
+      request.resolution = glm::ivec2(res);
+      request.supersample = c.supersample;
+      request.wantId = true;
+      request.edgeMethod = method;
+      request.edgeSamples = 16;
+      RenderedFrame clipped, whole;
+      ASSERT_TRUE(stage->Render(1, request, &clipped));
+      request.edgeFieldWholeFrame = true;
+      ASSERT_TRUE(stage->Render(1, request, &whole));
+      ASSERT_EQ(clipped.stats.passes, whole.stats.passes);
+      // What the shading read is the same: every channel of every pixel, bit for bit.
+      ASSERT_EQ(clipped.result.color.size(), whole.result.color.size());
+      int differing = 0;
+      for (size_t i = 0; i < whole.result.color.size(); ++i)
+        differing += clipped.result.color[i] != whole.result.color[i];
+      EXPECT_EQ(differing, 0) << "color channels differ";
+      const std::vector<std::string>& paths = whole.result.primPaths;
+      const float cubeId =
+          float(std::find(paths.begin(), paths.end(), "/World/Cube") - paths.begin() + 1);
+      const float ballId =
+          float(std::find(paths.begin(), paths.end(), "/World/Ball") - paths.begin() + 1);
+      int cubePixels = 0, cubeBand = 0;
+      for (size_t i = 0; i < whole.result.id.size(); ++i)
+        cubePixels += whole.result.id[i] == cubeId;
+      EXPECT_GT(cubePixels, 300) << "the cube is in view";
+      if (c.supersample > 1) {
+        EXPECT_TRUE(clipped.result.edgeDistance.empty());
+        continue;
+      }
+      // d_E itself where the edge material reads it, and the band is there to be read.
+      const std::vector<float>& dc = clipped.result.edgeDistance;
+      const std::vector<float>& dw = whole.result.edgeDistance;
+      ASSERT_EQ(dc.size(), size_t(res) * res);
+      ASSERT_EQ(dw.size(), dc.size());
+      int fieldDiffers = 0, ballClipped = 0, nearDiffers = 0;
+      const double w = WidthPixelsAt(res);  // "nothing in reach" of each method
+      const double cap = method == EdgeFieldMethod::Exact ? std::ceil(w) + 1 : w + 1;
+      // Pixels within w + 1 of the cube (the band on both sides of its silhouette): RenderResult
+      // promises the whole-frame d_E there too.
+      const int reach = int(std::ceil(w)) + 1;
+      auto nearCube = [&](int x, int y) {
+        for (int dy = -reach; dy <= reach; ++dy)
+          for (int dx = -reach; dx <= reach; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u >= 0 && v >= 0 && u < res && v < res && dx * dx + dy * dy <= reach * reach &&
+                whole.result.id[size_t(v) * res + u] == cubeId)
+              return true;
+          }
+        return false;
+      };
+      for (size_t i = 0; i < dc.size(); ++i) {
+        if (whole.result.id[i] == cubeId) {
+          fieldDiffers += dc[i] != dw[i];
+          cubeBand += dw[i] < w;
+        } else if (dc[i] != dw[i] && nearCube(int(i % res), int(i / res))) {
+          ++nearDiffers;
+        }
+        // Clipping did happen: the ball's own band lies outside the cube's rectangle in the
+        // orthographic cases.
+        if (whole.result.id[i] == ballId && dw[i] < w && std::abs(dc[i] - cap) < 1e-4)
+          ++ballClipped;
+      }
+      EXPECT_EQ(fieldDiffers, 0) << "d_E differs on the edge material's pixels";
+      EXPECT_EQ(nearDiffers, 0) << "d_E differs within the field's reach of the edge material";
+      EXPECT_GT(cubeBand, 50);
+      if (!c.perspective) {
+        EXPECT_GT(ballClipped, 20) << "the field was not clipped at all";
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 4. Detail lighting (Eq. 5.12) on the v coordinate of a lat/long sphere.
 

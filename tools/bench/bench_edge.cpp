@@ -1,14 +1,19 @@
 // Edge field benchmarks (thesis 5.6.1) on the edge cube stage at 1920×1080: the edge field
 // pass of the exact separable distance transform and of the sparse M-sample method
 // (M = 8 … 64), each beside the shading pass of the same frame (target: edge ≤ shade).
-// Counters: edge_ms / shade_ms (FrameStats "edgeField" / "shade"), averaged per iteration.
+// Counters, medians over the iterations: edge_ms / shade_ms (FrameStats "edgeField" / "shade",
+// wall time), edge_cpu_ms / shade_cpu_ms (process CPU time of the same phases, every llvmpipe
+// thread included), and the paired per-frame ratios edge_over_shade / cpu_ratio (edge / shade of
+// one frame: on a loaded machine the CPU ratio is the steadier figure).
 // HDS_BENCH_RES (e.g. 960x540) overrides the resolution.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "delegate/render_delegate.h"
 #include "delegate/render_index.h"
@@ -75,30 +80,38 @@ void EdgeFrame(benchmark::State& state, int samples) {
     state.SkipWithError("render failed");
     return;
   }
-  double edgeMs = 0, shadeMs = 0;
+  std::vector<double> gbuffer, edge, shade, edgeCpu, shadeCpu, ratio, cpuRatio;
   for (auto _ : state) {
     FrameStats stats;
     if (!render(stats)) {
       state.SkipWithError("render failed");
       return;
     }
-    edgeMs += stats.PhaseMs("edgeField");
-    shadeMs += stats.PhaseMs("shade");
+    gbuffer.push_back(stats.PhaseMs("gbuffer"));
+    edge.push_back(stats.PhaseMs("edgeField"));
+    shade.push_back(stats.PhaseMs("shade"));
+    edgeCpu.push_back(stats.PhaseCpuMs("edgeField"));
+    shadeCpu.push_back(stats.PhaseCpuMs("shade"));
+    ratio.push_back(edge.back() / std::max(1e-9, shade.back()));
+    cpuRatio.push_back(edgeCpu.back() / std::max(1e-9, shadeCpu.back()));
   }
-  const double n = double(state.iterations());
-  state.counters["edge_ms"] = edgeMs / n;
-  state.counters["shade_ms"] = shadeMs / n;
-  state.counters["edge_over_shade"] = shadeMs > 0 ? edgeMs / shadeMs : 0.0;
+  state.counters["gbuffer_ms"] = Median(gbuffer);  // drawn only for the edge field
+  state.counters["edge_ms"] = Median(edge);
+  state.counters["shade_ms"] = Median(shade);
+  state.counters["edge_over_shade"] = Median(ratio);
+  state.counters["edge_cpu_ms"] = Median(edgeCpu);
+  state.counters["shade_cpu_ms"] = Median(shadeCpu);
+  state.counters["cpu_ratio"] = Median(cpuRatio);
 }
 
 void EdgeExact(benchmark::State& state) { EdgeFrame(state, 0); }
 void EdgeSparse(benchmark::State& state) { EdgeFrame(state, int(state.range(0))); }
 
 // A few iterations: a 1080p frame takes seconds on llvmpipe.
-BENCHMARK(EdgeExact)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(EdgeExact)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(EdgeSparse)
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(3)
+    ->Iterations(5)
     ->Arg(8)
     ->Arg(16)
     ->Arg(24)

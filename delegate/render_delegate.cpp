@@ -201,6 +201,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
     diffuse = TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
     if (diffuse) defines.push_back("HDS_DIFFUSE_TEXTURE");
     if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
+    if (material.useDisplayColor()) defines.push_back("HDS_DISPLAY_COLOR");
   }
   const bool edge = frame.edgeField && material.usesEdgeField();
   if (edge) defines.push_back("HDS_EDGE_FIELD");

@@ -79,7 +79,6 @@ void MaterialPrim::SetUniforms(const GlProgram& program,
                                const std::vector<sl::ShadingLight>& lights) const {
   SetLightUniforms(program, "uLights", lights);
   program.SetUniform("uLightCount", int(lights.size()));
-  program.SetUniform("uUseDisplayColor", useDisplayColor_ ? 1 : 0);
   if (IsLitSphere()) {
     SetLitSphereUniforms(program, "uLitSphere", litSphereParams_);
     program.SetUniform("uStrokeTiling", material_.litSphere.strokeTiling);

@@ -1,7 +1,8 @@
 // The StylizedToon shading pass (Eq. 3.3 / 3.4 / 5.8): every light's brightness terms with the
 // mesh's offsets and the per-tone edge / detail threshold offsets, through the ramps, combined.
 // Variant defines: HDS_TONE_EFFECTS (the material has per-tone edge or detail offsets),
-// HDS_EDGE_FIELD (E from the edge pass), HDS_DIFFUSE_TEXTURE, HDS_AOVS, and always the
+// HDS_EDGE_FIELD (E from the edge pass), HDS_DIFFUSE_TEXTURE, HDS_DISPLAY_COLOR (the material
+// is tinted by the prim's displayColor), HDS_AOVS, and always the
 // compile-time shape of the material and lights (delegate/shader_variant.h): HDS_LIGHT_COUNT,
 // HDS_LIGHT_FEATURES (an int[] of hdsLightFeatures), HDS_DIFFUSE_TONES,
 // HDS_DIFFUSE_INTERPOLATION, HDS_SPECULAR_TONES, HDS_SPECULAR_INTERPOLATION, HDS_SPECULAR_MODEL,
@@ -16,7 +17,6 @@ uniform ShadingLight uLights[HDS_MAX_LIGHTS];
 #if HDS_LIGHT_COUNT > 0
 const int kLightFeatures[HDS_LIGHT_COUNT] = HDS_LIGHT_FEATURES;
 #endif
-uniform int uUseDisplayColor;  // fallback materials are tinted by displayColor
 uniform float uPrimId;         // AOV id: 1 + the prim's index
 #ifdef HDS_DIFFUSE_TEXTURE
 uniform sampler2D uDiffuseTexture;
@@ -44,7 +44,10 @@ void main() {
 #ifdef HDS_EDGE_FIELD
   s.E = hdsEdgeIntensity(texelFetch(uEdgeDistance, ivec2(gl_FragCoord.xy), 0).r, uEdgeWidthPixels);
 #endif
-  s.D = vSt.y;
+  s.D = 0.0f;
+#if defined(HDS_TONE_EFFECTS) || defined(HDS_DIFFUSE_TEXTURE)
+  s.D = vSt.y;  // st is interpolated only where it is read: fewer varyings per triangle
+#endif
 
 #ifdef HDS_TONE_EFFECTS
   ToneOffsets diffuseThresholds = hdsToneOffsets(uToon.diffuseEffects, s.E, s.D);
@@ -70,7 +73,10 @@ void main() {
     accum = hdsToonAccumAdd(accum, r, toon.lightCombine);
   }
 #endif
-  vec3 tint = uUseDisplayColor != 0 ? vDisplayColor : vec3(1.0f);
+  vec3 tint = vec3(1.0f);
+#ifdef HDS_DISPLAY_COLOR
+  tint = vDisplayColor;
+#endif
 #ifdef HDS_DIFFUSE_TEXTURE
   // Textures are uploaded bottom row first (shading/texture.h), so st samples them directly.
   tint *= texture(uDiffuseTexture, vSt).rgb;

@@ -1,5 +1,6 @@
 #include "delegate/edge_field_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
 
@@ -11,6 +12,17 @@ void SetThresholds(const GlProgram& p, const EdgeFieldSettings& s) {
   p.SetUniform("uThresholds.depth", s.depthThreshold);
   p.SetUniform("uThresholds.normalAngle", glm::radians(s.normalThreshold));
   p.SetUniform("uThresholds.materialId", s.materialId);
+}
+
+// Tiles of the exact method's skip test: at least the search radius wide (so a seed in reach
+// lies in a pixel's tile or its 8 neighbours), and not so small that the tile steps cost more
+// than they save.
+constexpr int kMinTileSize = 8;
+
+// The tiles (of `tile` pixels) that `r` touches.
+PixelRect TilesOf(const PixelRect& r, int tile) {
+  if (r.Empty()) return r;
+  return {r.x0 / tile, r.y0 / tile, (r.x1 + tile - 1) / tile, (r.y1 + tile - 1) / tile};
 }
 
 void Scissor(const PixelRect& r) { glScissor(r.x0, r.y0, r.Width(), r.Height()); }
@@ -56,7 +68,7 @@ bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, std::string
 
 bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry,
                         GLuint material, int width, int height, float widthPixels,
-                        const PixelRect& needed, const EdgeFieldSettings& settings,
+                        const PixelRect& needed, bool skipTiles, const EdgeFieldSettings& settings,
                         EdgeFieldMethod method, int samples, std::string* error) {
   passNames_.clear();
   if (!Ensure(field_, width, height, error)) return false;
@@ -83,26 +95,54 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   const GlProgram* seedProgram = shaders.Get(vs, "pass_edge_seeds.frag.glsl", {}, error);
   const GlProgram* rowProgram = shaders.Get(vs, "pass_edge_rows.frag.glsl", {}, error);
   const GlProgram* columnProgram = shaders.Get(vs, "pass_edge_columns.frag.glsl", {}, error);
-  if (!seedProgram || !rowProgram || !columnProgram) return false;
+  const GlProgram* tileProgram = shaders.Get(vs, "pass_edge_tiles.frag.glsl", {}, error);
+  const GlProgram* nearProgram = shaders.Get(vs, "pass_edge_near_tiles.frag.glsl", {}, error);
+  if (!seedProgram || !rowProgram || !columnProgram || !tileProgram || !nearProgram) return false;
   ClearOutside(field_, fieldRect_, float(radius + 1));
   // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
   // the earlier steps cover that much more and no pass reads a texel no pass wrote this frame.
+  // The seeds cover whole tiles, so the tile step reads only seeds of this frame.
+  const int tile = std::max(radius, kMinTileSize);
+  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
+  if (!Ensure(tiles_, tilesX, tilesY, error) || !Ensure(nearTiles_, tilesX, tilesY, error))
+    return false;
   const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
-  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
+  const PixelRect seedTiles = TilesOf(rowRect.Grown(radius, 0).ClampedTo(width, height), tile);
+  const PixelRect seedRect =
+      PixelRect{seedTiles.x0 * tile, seedTiles.y0 * tile, seedTiles.x1 * tile, seedTiles.y1 * tile}
+          .ClampedTo(width, height);
 
   ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
   ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
   SetThresholds(*seedProgram, settings);
   RunIn(image, *seedProgram, seeds_, seedRect);
 
+  Scissor(PixelRect::Whole(tilesX, tilesY));
+  if (skipTiles) {
+    tiles_.ClearColor(0, glm::vec4(0.0f));  // tiny; tiles outside seedTiles hold no seed
+    ImagePass::BindTexture(*tileProgram, "uSeeds", 0, seeds_.ColorTexture(0));
+    tileProgram->SetUniform("uTileSize", tile);
+    RunIn(image, *tileProgram, tiles_, seedTiles);
+    ImagePass::BindTexture(*nearProgram, "uTiles", 0, tiles_.ColorTexture(0));
+    RunIn(image, *nearProgram, nearTiles_, PixelRect::Whole(tilesX, tilesY));
+  } else {
+    nearTiles_.ClearColor(0, glm::vec4(1.0f));  // every tile searched
+  }
+
   ImagePass::BindTexture(*rowProgram, "uSeeds", 0, seeds_.ColorTexture(0));
+  ImagePass::BindTexture(*rowProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
+  rowProgram->SetUniform("uTileSize", tile);
   rowProgram->SetUniform("uRadius", radius);
   RunIn(image, *rowProgram, rows_, rowRect);
 
   ImagePass::BindTexture(*columnProgram, "uRowDistance", 0, rows_.ColorTexture(0));
+  ImagePass::BindTexture(*columnProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
+  columnProgram->SetUniform("uTileSize", tile);
   columnProgram->SetUniform("uRadius", radius);
   RunIn(image, *columnProgram, field_, fieldRect_);
-  passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
+  passNames_ = skipTiles ? std::vector<std::string>{"edgeSeeds", "edgeTiles", "edgeNearTiles",
+                                                    "edgeRows", "edgeColumns"}
+                         : std::vector<std::string>{"edgeSeeds", "edgeRows", "edgeColumns"};
   return true;
 }
 

@@ -4,9 +4,9 @@
 // widest field any material asks for; each material's shader turns it into
 // E = max(0, 1 - d_E / w) with its own width (Eq. 5.10). Two methods: the thesis's sparse
 // sampling with M samples, and an exact separable distance transform over the dissimilarity
-// seeds (pixels with a dissimilar 4-neighbour), windowed to the width. Every pass runs only
-// inside the rectangle the edge materials can cover, grown by the field's reach; the rest of
-// the field is cleared to "nothing in reach".
+// seeds (pixels with a dissimilar 4-neighbour), windowed to the width, that skips the tiles no
+// seed is near. Every pass runs only inside the rectangle the edge materials can cover, grown
+// by the field's reach; the rest of the field is cleared to "nothing in reach".
 
 #include <string>
 
@@ -27,9 +27,11 @@ class EdgeFieldPass {
   // reads d_E there): widthPixels + 1. `needed`: the pixels whose d_E is read (window
   // coordinates; EdgeMaterialRect). d_E is the whole-frame field's exactly inside `needed` grown
   // by ceil(widthPixels) + 1 (so every pixel of the band, background included, around what is
-  // read), "nothing in reach" outside. Returns false with `error` when a program fails.
+  // read), "nothing in reach" outside. `skipTiles` false: the exact method searches at every
+  // pixel (the reference the tile skip must match). Returns false with `error` when a program
+  // fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
-           int width, int height, float widthPixels, const PixelRect& needed,
+           int width, int height, float widthPixels, const PixelRect& needed, bool skipTiles,
            const EdgeFieldSettings& settings, EdgeFieldMethod method, int samples,
            std::string* error);
   GLuint distance() const { return field_.ColorTexture(0); }
@@ -41,7 +43,7 @@ class EdgeFieldPass {
 
  private:
   bool Ensure(GlFramebuffer& fb, int width, int height, std::string* error);
-  GlFramebuffer seeds_, rows_, field_;
+  GlFramebuffer seeds_, tiles_, nearTiles_, rows_, field_;
   std::vector<std::string> passNames_;
   PixelRect fieldRect_;
 };

@@ -399,14 +399,14 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     const int samples = request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples;
     // Only the edge materials' pixels read d_E: the field passes run around them.
     const PixelRect needed =
-        request.edgeFieldWholeFrame
+        request.edgeFieldReference
             ? PixelRect::Whole(frame.internalWidth, frame.internalHeight)
             : EdgeMaterialRect(index, glm::dmat4(frame.viewProjection), frame.eye,
                                frame.internalWidth, frame.internalHeight);
     if (!edgeField_->Run(*shaders_, *image_, geometryBuffer_.ColorTexture(0),
                          geometryBuffer_.ColorTexture(1), frame.internalWidth, frame.internalHeight,
-                         widestEdge, needed, frame.edgeSettings, request.edgeMethod,
-                         std::max(1, samples), &error))
+                         widestEdge, needed, !request.edgeFieldReference, frame.edgeSettings,
+                         request.edgeMethod, std::max(1, samples), &error))
       return fail("edge field pass");
     stats.passes.push_back("edgeField");
     stats.AddTime("edgeField", FinishAndMeasure(start));

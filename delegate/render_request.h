@@ -21,9 +21,9 @@ struct RenderRequest {
   // Replace every material with a bare Lambert shader (benchmarks: the cost of cel shading
   // against the plainest pass over the same geometry).
   bool bareLambert = false;
-  // Compute the edge field over the whole frame instead of only around the materials that read
-  // it (checks that the clipping changes nothing).
-  bool edgeFieldWholeFrame = false;
+  // The edge field by its plain passes over the whole frame: no clipping to the materials that
+  // read it, no skipping of tiles no seed is near (checks that the shortcuts change nothing).
+  bool edgeFieldReference = false;
 };
 
 // AOVs of one frame, rows top-down, linear color.

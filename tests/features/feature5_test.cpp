@@ -605,9 +605,10 @@ TEST_F(EdgeEnhancement, GpuColorMatchesTheCpuReferenceFromTheAovs) {
 }
 
 // 7. The field passes run only around the edge material's meshes (EdgeMaterialRect, grown by
-// the field's reach): a small cube (edge material) beside a ball (material without edges), at a
-// border, partly off screen, supersampled, and under a perspective camera with box corners
-// behind the eye. The clipped frame must shade exactly as the whole-frame field does.
+// the field's reach), and the exact method skips the tiles no seed is near: a small cube (edge
+// material) beside a ball (material without edges), at a border, partly off screen,
+// supersampled, and under a perspective camera with box corners behind the eye. The frame must
+// shade exactly as with the plain passes over the whole frame (edgeFieldReference).
 struct ClipCase {
   const char* name;
   glm::dvec3 translate;
@@ -650,7 +651,7 @@ std::string ClipStage(const ClipCase& c) {
   return s;
 }
 
-TEST(EdgeFieldClipping, ClippedFieldShadesExactlyAsTheWholeFrameField) {
+TEST(EdgeFieldShortcuts, ShadeExactlyAsThePlainWholeFrameField) {
   const ClipCase cases[] = {
       {"small, centre left", {-0.55, 0.3, 0}, 0.35, false, 1},
       {"at the top left border", {-1.05, 1.05, 0}, 0.35, false, 1},
@@ -675,7 +676,7 @@ TEST(EdgeFieldClipping, ClippedFieldShadesExactlyAsTheWholeFrameField) {
       request.edgeSamples = 16;
       RenderedFrame clipped, whole;
       ASSERT_TRUE(stage->Render(1, request, &clipped));
-      request.edgeFieldWholeFrame = true;
+      request.edgeFieldReference = true;
       ASSERT_TRUE(stage->Render(1, request, &whole));
       ASSERT_EQ(clipped.stats.passes, whole.stats.passes);
       // What the shading read is the same: every channel of every pixel, bit for bit.

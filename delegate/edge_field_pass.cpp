@@ -19,12 +19,6 @@ void SetThresholds(const GlProgram& p, const EdgeFieldSettings& s) {
 // than they save.
 constexpr int kMinTileSize = 8;
 
-// The tiles (of `tile` pixels) that `r` touches.
-PixelRect TilesOf(const PixelRect& r, int tile) {
-  if (r.Empty()) return r;
-  return {r.x0 / tile, r.y0 / tile, (r.x1 + tile - 1) / tile, (r.y1 + tile - 1) / tile};
-}
-
 void Scissor(const PixelRect& r) { glScissor(r.x0, r.y0, r.Width(), r.Height()); }
 
 // The scissor test clips the fullscreen passes (and clears) to one rectangle; off again on
@@ -68,7 +62,7 @@ bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, std::string
 
 bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry,
                         GLuint material, int width, int height, float widthPixels,
-                        const PixelRect& needed, bool skipTiles, const EdgeFieldSettings& settings,
+                        const PixelRect& needed, bool shortcuts, const EdgeFieldSettings& settings,
                         EdgeFieldMethod method, int samples, std::string* error) {
   passNames_.clear();
   if (!Ensure(field_, width, height, error)) return false;
@@ -95,34 +89,33 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   const GlProgram* seedProgram = shaders.Get(vs, "pass_edge_seeds.frag.glsl", {}, error);
   const GlProgram* rowProgram = shaders.Get(vs, "pass_edge_rows.frag.glsl", {}, error);
   const GlProgram* columnProgram = shaders.Get(vs, "pass_edge_columns.frag.glsl", {}, error);
-  const GlProgram* tileProgram = shaders.Get(vs, "pass_edge_tiles.frag.glsl", {}, error);
   const GlProgram* nearProgram = shaders.Get(vs, "pass_edge_near_tiles.frag.glsl", {}, error);
-  if (!seedProgram || !rowProgram || !columnProgram || !tileProgram || !nearProgram) return false;
+  if (!seedProgram || !rowProgram || !columnProgram || !nearProgram) return false;
   ClearOutside(field_, fieldRect_, float(radius + 1));
   // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
   // the earlier steps cover that much more and no pass reads a texel no pass wrote this frame.
-  // The seeds cover whole tiles, so the tile step reads only seeds of this frame.
+  // Seeds mark their tiles; tiles are cleared each frame, so only this frame's seeds count.
   const int tile = std::max(radius, kMinTileSize);
   const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
   if (!Ensure(tiles_, tilesX, tilesY, error) || !Ensure(nearTiles_, tilesX, tilesY, error))
     return false;
   const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
-  const PixelRect seedTiles = TilesOf(rowRect.Grown(radius, 0).ClampedTo(width, height), tile);
-  const PixelRect seedRect =
-      PixelRect{seedTiles.x0 * tile, seedTiles.y0 * tile, seedTiles.x1 * tile, seedTiles.y1 * tile}
-          .ClampedTo(width, height);
+  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
 
+  Scissor(PixelRect::Whole(tilesX, tilesY));
+  tiles_.ClearColor(0, glm::vec4(0.0f));  // tiny; the seeds mark theirs
+  glBindImageTexture(0, tiles_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
   ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
   ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
   SetThresholds(*seedProgram, settings);
+  seedProgram->SetUniform("uTileSize", tile);
+  seedProgram->SetUniform("uSkipBackground", shortcuts);
   RunIn(image, *seedProgram, seeds_, seedRect);
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the marks are read as a texture next
 
   Scissor(PixelRect::Whole(tilesX, tilesY));
-  if (skipTiles) {
-    tiles_.ClearColor(0, glm::vec4(0.0f));  // tiny; tiles outside seedTiles hold no seed
-    ImagePass::BindTexture(*tileProgram, "uSeeds", 0, seeds_.ColorTexture(0));
-    tileProgram->SetUniform("uTileSize", tile);
-    RunIn(image, *tileProgram, tiles_, seedTiles);
+  if (shortcuts) {
     ImagePass::BindTexture(*nearProgram, "uTiles", 0, tiles_.ColorTexture(0));
     RunIn(image, *nearProgram, nearTiles_, PixelRect::Whole(tilesX, tilesY));
   } else {
@@ -140,9 +133,9 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   columnProgram->SetUniform("uTileSize", tile);
   columnProgram->SetUniform("uRadius", radius);
   RunIn(image, *columnProgram, field_, fieldRect_);
-  passNames_ = skipTiles ? std::vector<std::string>{"edgeSeeds", "edgeTiles", "edgeNearTiles",
-                                                    "edgeRows", "edgeColumns"}
-                         : std::vector<std::string>{"edgeSeeds", "edgeRows", "edgeColumns"};
+  passNames_ =
+      shortcuts ? std::vector<std::string>{"edgeSeeds", "edgeNearTiles", "edgeRows", "edgeColumns"}
+                : std::vector<std::string>{"edgeSeeds", "edgeRows", "edgeColumns"};
   return true;
 }
 

@@ -27,11 +27,11 @@ class EdgeFieldPass {
   // reads d_E there): widthPixels + 1. `needed`: the pixels whose d_E is read (window
   // coordinates; EdgeMaterialRect). d_E is the whole-frame field's exactly inside `needed` grown
   // by ceil(widthPixels) + 1 (so every pixel of the band, background included, around what is
-  // read), "nothing in reach" outside. `skipTiles` false: the exact method searches at every
-  // pixel (the reference the tile skip must match). Returns false with `error` when a program
-  // fails.
+  // read), "nothing in reach" outside. `shortcuts` false: the exact method compares and searches
+  // at every pixel (the reference its background and tile skips must match). Returns false with
+  // `error` when a program fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
-           int width, int height, float widthPixels, const PixelRect& needed, bool skipTiles,
+           int width, int height, float widthPixels, const PixelRect& needed, bool shortcuts,
            const EdgeFieldSettings& settings, EdgeFieldMethod method, int samples,
            std::string* error);
   GLuint distance() const { return field_.ColorTexture(0); }

@@ -1,4 +1,4 @@
-// Edge field, exact method, step 5: the Euclidean distance to the nearest seed is the minimum
+// Edge field, exact method, step 4: the Euclidean distance to the nearest seed is the minimum
 // over the column of sqrt(rowDistance² + dy²) (a separable exact distance transform, windowed
 // to the field width). Each material turns d_E into E with its own width (Eq. 5.10). In tiles
 // no seed is near every row distance in reach is uRadius + 1: the result, without the loop.

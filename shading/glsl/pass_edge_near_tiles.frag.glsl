@@ -1,4 +1,4 @@
-// Edge field, exact method, step 3: a tile is near a seed when it or one of its 8 neighbours
+// Edge field, exact method, step 2: a tile is near a seed when it or one of its 8 neighbours
 // holds one. Tiles are at least uRadius wide, so every seed within uRadius of a pixel lies in
 // its tile's 3×3 neighbourhood: a pixel of a tile not near any seed is beyond reach.
 uniform sampler2D uTiles;

@@ -1,4 +1,4 @@
-// Edge field, exact method, step 4: per pixel the horizontal distance to the nearest seed in
+// Edge field, exact method, step 3: per pixel the horizontal distance to the nearest seed in
 // its row, searched only as far as the field is wide (beyond it E = 0 anyway), and not at all
 // in tiles no seed is near (the loop bound, not a branch: llvmpipe leaves a loop once no lane
 // runs it, but runs both sides of a divergent branch).

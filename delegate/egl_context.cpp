@@ -27,8 +27,10 @@ namespace {
 // Live contexts per display: EGL returns one display per device, shared by every renderer of
 // the process, so only its last user may terminate it.
 std::map<EGLDisplay, int>& DisplayUsers() {
-  static std::map<EGLDisplay, int> users;
-  return users;
+  // Never destroyed: an EglContext held by a static (the paint tool's picking renderer) is
+  // released at exit, after a static map built later would already be gone.
+  static auto* users = new std::map<EGLDisplay, int>();
+  return *users;
 }
 
 void TerminateIfUnused(EGLDisplay display) {

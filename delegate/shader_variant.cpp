@@ -24,4 +24,9 @@ std::vector<std::string> ToonVariantDefines(const sl::ToonParams& toon) {
   };
 }
 
+std::vector<std::string> LitSphereVariantDefines(const sl::LitSphereParams& litSphere) {
+  return {"HDS_LITSPHERE_ORIENTATION " + std::to_string(litSphere.orientation),
+          "HDS_SPECULAR_MODEL " + std::to_string(litSphere.specularModel)};
+}
+
 }  // namespace hds

@@ -20,4 +20,7 @@ std::vector<std::string> LightVariantDefines(const std::vector<sl::ShadingLight>
 // specular model is none), HDS_SPECULAR_MODEL, HDS_LIGHT_COMBINE.
 std::vector<std::string> ToonVariantDefines(const sl::ToonParams& toon);
 
+// HDS_LITSPHERE_ORIENTATION and HDS_SPECULAR_MODEL.
+std::vector<std::string> LitSphereVariantDefines(const sl::LitSphereParams& litSphere);
+
 }  // namespace hds

@@ -69,16 +69,16 @@ float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
 
 std::vector<std::string> MaterialPrim::VariantDefines(
     const std::vector<sl::ShadingLight>& lights) const {
-  if (IsLitSphere()) return {};
   std::vector<std::string> defines = LightVariantDefines(lights);
-  for (std::string& d : ToonVariantDefines(toonParams_)) defines.push_back(std::move(d));
+  for (std::string& d : IsLitSphere() ? LitSphereVariantDefines(litSphereParams_)
+                                      : ToonVariantDefines(toonParams_))
+    defines.push_back(std::move(d));
   return defines;
 }
 
 void MaterialPrim::SetUniforms(const GlProgram& program,
                                const std::vector<sl::ShadingLight>& lights) const {
   SetLightUniforms(program, "uLights", lights);
-  program.SetUniform("uLightCount", int(lights.size()));
   if (IsLitSphere()) {
     SetLitSphereUniforms(program, "uLitSphere", litSphereParams_);
     program.SetUniform("uStrokeTiling", material_.litSphere.strokeTiling);

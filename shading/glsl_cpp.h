@@ -26,6 +26,7 @@ using glm::dot;
 using glm::exp2;
 using glm::floor;
 using glm::fract;
+using glm::inversesqrt;
 using glm::length;
 using glm::max;
 using glm::min;

@@ -39,10 +39,11 @@ HDS_FN vec3 hdsRotateMinimal(vec3 v, vec3 a, vec3 b, vec3 fallbackAxis) {
     s = 0.0f;
     c = -1.0f;
   }
-  // Rodrigues with the angle atan2(s, c): accurate near 0 and near π.
-  float angle = atan(s, c);
-  float ca = cos(angle);
-  return v * ca + cross(axis, v) * sin(angle) + axis * (dot(axis, v) * (1.0f - ca));
+  // Rodrigues with the angle atan2(s, c), accurate near 0 and near π; its cosine and sine are
+  // (c, s) / ||(c, s)|| (no trigonometry per pixel).
+  float norm = inversesqrt(s * s + c * c);
+  float ca = c * norm;
+  return v * ca + cross(axis, v) * (s * norm) + axis * (dot(axis, v) * (1.0f - ca));
 }
 
 // Light view of the `light` orientation (6.5.4): the camera frame (Vx, Vy, Vz) turned by the
@@ -116,6 +117,18 @@ HDS_FN float hdsOffsetRadius(float r, float h) {
     return hdsHermite(hc, -1.0f, 0.0f) * (r - 1.0f) + 1.0f;
   }
   return (1.0f - hdsHermite(hc, 0.0f, 1.0f)) * r;
+}
+
+// hdsPolarToUv(hdsOffsetRadius(r, h), θ) for (r, θ) = hdsLitSpherePolar(nl), with (cos θ, sin θ)
+// taken as (N_lx, N_ly) / ||(N_lx, N_ly)|| instead of through atan2, cos and sin; the same
+// pole convention (θ = 0).
+HDS_FN vec2 hdsLitSphereOffsetUv(vec3 nl, float h) {
+  float xy2 = nl.x * nl.x + nl.y * nl.y;
+  if (!(xy2 > HDS_POLE_LENGTH2)) {
+    return vec2(hdsOffsetRadius(nl.z >= 0.0f ? 0.0f : 1.0f, h), 0.0f);
+  }
+  float xy = sqrt(xy2);
+  return hdsOffsetRadius(atan(xy, nl.z) / HDS_PI, h) * vec2(nl.x, nl.y) / xy;
 }
 
 // Rim lighting h_r (Eq. 6.10) with μ = strength and η = size (radians). As printed, Eq. 6.10
@@ -207,8 +220,7 @@ HDS_FN LitSphereCoords hdsLitSphereCoords(LitSphereParams p, vec3 N, vec3 V, vec
     return c;
   }
   LightSpaceFrame diffuseFrame = hdsOrientedFrame(p.orientation, L, Vx, Vy, Vz, T, B);
-  vec2 polar = hdsLitSpherePolar(hdsToLightSpace(N, diffuseFrame));
-  c.diffuseSt = hdsLitSphereUvToSt(hdsPolarToUv(hdsOffsetRadius(polar.x, h), polar.y));
+  c.diffuseSt = hdsLitSphereUvToSt(hdsLitSphereOffsetUv(hdsToLightSpace(N, diffuseFrame), h));
   c.specularSt = vec2(0.5f);
   if (p.specularModel == HDS_SPECULAR_NONE) {
     return c;
@@ -223,9 +235,8 @@ HDS_FN LitSphereCoords hdsLitSphereCoords(LitSphereParams p, vec3 N, vec3 V, vec
         hdsOrientedFrame(p.orientation, hdsModifiedHalfVector(L, V), Vx, Vy, Vz, T, B);
     specularNl = hdsToLightSpace(N, halfFrame);
   }
-  vec2 sp = hdsLitSpherePolar(specularNl);
-  vec2 uv = hdsHighlightTransform(hdsPolarToUv(hdsOffsetRadius(sp.x, h), sp.y),
-                                  p.highlightTranslate, p.highlightRotate, p.highlightScale);
+  vec2 uv = hdsHighlightTransform(hdsLitSphereOffsetUv(specularNl, h), p.highlightTranslate,
+                                  p.highlightRotate, p.highlightScale);
   c.specularVisible = dot(uv, uv) <= 1.0f ? 1.0f : 0.0f;
   c.specularSt = c.specularVisible > 0.0f ? hdsLitSphereUvToSt(uv) : vec2(0.5f);
   return c;

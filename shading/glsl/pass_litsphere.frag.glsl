@@ -2,14 +2,19 @@
 // polar coordinates (offset by rim, strokes, the diffuse offset primvar and the edge field)
 // look up the painted diffuse map, the specular map goes over it by alpha, and the lights'
 // layers are blended by their brightness terms.
-// Variant defines: HDS_SPECULAR_MAP, HDS_STROKES, HDS_EDGE_FIELD, HDS_AOVS.
+// Variant defines: HDS_SPECULAR_MAP, HDS_STROKES, HDS_EDGE_FIELD, HDS_AOVS, and always the
+// compile-time shape of the lights and material (delegate/shader_variant.h): HDS_LIGHT_COUNT,
+// HDS_LIGHT_FEATURES, HDS_LITSPHERE_ORIENTATION, HDS_SPECULAR_MODEL. The uniforms keep every
+// value; the defines only drop code that no pixel of the draw reaches.
 #include "pass_surface_common.glsl"
 #include "hds_litsphere.glsl"
 
 #define HDS_MAX_LIGHTS 8
 uniform LitSphereParams uLitSphere;
 uniform ShadingLight uLights[HDS_MAX_LIGHTS];
-uniform int uLightCount;
+#if HDS_LIGHT_COUNT > 0
+const int kLightFeatures[HDS_LIGHT_COUNT] = HDS_LIGHT_FEATURES;
+#endif
 uniform mat3 uCameraAxes;  // columns: camera right (Vx), up (Vy), backward (Vz), world space
 uniform float uPrimId;
 uniform sampler2D uDiffuseMap;
@@ -33,6 +38,9 @@ layout(location = 3) out float oId;
 #endif
 
 void main() {
+  LitSphereParams litSphere = uLitSphere;
+  litSphere.orientation = HDS_LITSPHERE_ORIENTATION;
+  litSphere.specularModel = HDS_SPECULAR_MODEL;
   vec3 N = surfaceNormal();
   vec3 V = surfaceViewVector();
   // The static tangent frame of the `tangent` orientation, from the st parameterization.
@@ -50,26 +58,30 @@ void main() {
 #ifdef HDS_EDGE_FIELD
   E = hdsEdgeIntensity(texelFetch(uEdgeDistance, ivec2(gl_FragCoord.xy), 0).r, uEdgeWidthPixels);
 #endif
-  float h = hdsLitSphereOffset(uLitSphere, N, V, strokeGray, vDiffuseOffset, E);
+  float h = hdsLitSphereOffset(litSphere, N, V, strokeGray, vDiffuseOffset, E);
 
   LayerBlend blend = hdsLayerBlendBegin();
-  for (int i = 0; i < uLightCount; ++i) {
+#if HDS_LIGHT_COUNT > 0
+  for (int i = 0; i < HDS_LIGHT_COUNT; ++i) {  // unrolled: constant indices, folded features
+    ShadingLight light = hdsLightWithFeatures(uLights[i], kLightFeatures[i]);
     // The plain light vector, as ShadeLitSpherePixel: straight lighting (Eq. 5.3) belongs to the
     // toon ramps, the lit sphere's own light frame is built from L itself.
-    vec3 L = hdsLightVector(uLights[i], vPosition, N);
-    LitSphereCoords c = hdsLitSphereCoords(uLitSphere, N, V, L, uCameraAxes[0], uCameraAxes[1],
+    vec3 L = hdsLightVector(light, vPosition, N);
+    LitSphereCoords c = hdsLitSphereCoords(litSphere, N, V, L, uCameraAxes[0], uCameraAxes[1],
                                            uCameraAxes[2], T, B, h);
     vec4 diffuse = texture(uDiffuseMap, c.diffuseSt);
     vec4 specular = vec4(0.0f);
 #ifdef HDS_SPECULAR_MAP
     specular = texture(uSpecularMap, c.specularSt);
 #endif
-    vec3 radiance = hdsLitSphereRadiance(uLights[i], L);
+    vec3 radiance = hdsLitSphereRadiance(light, L);
     blend = hdsLayerBlendAdd(blend, hdsLitSphereLayer(diffuse, specular, c.specularVisible, radiance),
                              hdsLitSphereLightWeight(N, L, radiance));
   }
-  vec3 color = uLightCount > 0 ? hdsLayerBlendResolve(blend)
-                               : texture(uDiffuseMap, hdsLitSphereUnlitSt()).rgb;
+  vec3 color = hdsLayerBlendResolve(blend);
+#else
+  vec3 color = texture(uDiffuseMap, hdsLitSphereUnlitSt()).rgb;
+#endif
   oColor = vec4(color, 1.0f);
 #ifdef HDS_AOVS
   oNormal = vec4(N, 0.0f);

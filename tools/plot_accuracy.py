@@ -33,6 +33,10 @@ def plot(knob, path):
     own = knob["error_column"].replace("_abs", "") + "_vs_own_limit"
     if own in knob["columns"]:
         line(column(knob, own), "^--", "#73d216", own)
+    # The thesis' figures for the same settings where a knob repeats a thesis table.
+    if "thesis_" + knob["error_column"] in knob["columns"]:
+        line(column(knob, "thesis_" + knob["error_column"]), "v:", "#75507b",
+             "thesis_" + knob["error_column"])
     for label, x, y in zip(knob["settings"], ms, err):
         ax.annotate(label, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
     d = knob["default"]
@@ -40,7 +44,8 @@ def plot(knob, path):
         ax.plot([ms[d]], [err[d]], "s", markersize=11, markerfacecolor="none",
                 markeredgecolor="#cc0000", label="default: " + knob["settings"][d])
     ax.legend(fontsize=8)
-    ax.set_xlabel(knob["time_column"] + " (median)")
+    timed = "ms" in knob["time_column"]  # else a cost count (key offsets: keys painted)
+    ax.set_xlabel(knob["time_column"] + (" (median)" if timed else ""))
     ax.set_ylabel(knob["error_column"])
     ax.set_title(knob["title"])
     ax.grid(True, alpha=0.3)
@@ -66,6 +71,10 @@ BUDGETS = {
     "supersample": ("mean boundary error (0..1)", 0.06, 0.02, 0.008),
     "edge_field": ("mean band error in E", 0.1, 0.03, 0.005),
     "precision": ("max display error (0..1)", 0.02, 1.0 / 255, 0.5 / 255),
+    # Max brightness error of the in-between frames; 0.04 and 0.02 are the thresholds the
+    # thesis' error maps show (Fig. 7.4, 7.5).
+    "key_offsets_straight": ("max in-between brightness error", 0.1, 0.04, 0.02),
+    "key_offsets_edge": ("max in-between brightness error", 0.1, 0.04, 0.02),
 }
 
 
@@ -135,7 +144,7 @@ def main():
                   os.path.join(a.out, knob["id"] + ".csv"), md_dir)), ""]
         sections += s
     lines += ["", "Each cell is the fastest setting whose error is within that use's budget "
-              "(the most accurate one when none is).", ""]
+              "(the most accurate one when none is); for key offsets the fewest keys.", ""]
     with open(a.md, "w") as f:
         f.write("\n".join(lines + sections))
 

@@ -87,7 +87,9 @@ int RunBenchAccuracy(int argc, char** argv) {
   const std::pair<const char*, Sweep> sweeps[] = {{"subdivision", SweepSubdivision},
                                                   {"supersample", SweepSupersample},
                                                   {"edge field", SweepEdgeField},
-                                                  {"precision", SweepPrecision}};
+                                                  {"precision", SweepPrecision},
+                                                  {"straight keys", SweepKeyOffsetsStraight},
+                                                  {"edge keys", SweepKeyOffsetsEdge}};
   for (const auto& [name, sweep] : sweeps) {
     std::fprintf(stderr, "bench accuracy: %s ...\n", name);
     KnobTable table;

@@ -83,5 +83,9 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
                     std::string* error);
 bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                     std::string* error);
+bool SweepKeyOffsetsStraight(RenderDelegate& delegate, const AccuracyOptions& options,
+                             KnobTable* table, std::string* error);
+bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& options,
+                         KnobTable* table, std::string* error);
 
 }  // namespace hds

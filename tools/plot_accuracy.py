@@ -46,6 +46,9 @@ def plot(knob, path):
     ax.legend(fontsize=8)
     timed = "ms" in knob["time_column"]  # else a cost count (key offsets: keys painted)
     ax.set_xlabel(knob["time_column"] + (" (median)" if timed else ""))
+    if not timed and min(ms) > 0 and min(err) > 0:
+        ax.set_xscale("log", base=2)  # counts that double: the error's order shows as a slope
+        ax.set_yscale("log")
     ax.set_ylabel(knob["error_column"])
     ax.set_title(knob["title"])
     ax.grid(True, alpha=0.3)

@@ -87,15 +87,16 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
   const auto& prec = knobs["precision"];
   EXPECT_EQ(Cell(prec, 0, "max_abs"), 0.0);
   EXPECT_LT(Cell(prec, 1, "max_abs"), 0.05);
-  // Key offsets (Tables 7.1, 7.2): 10 keys beat 5, the keys themselves are exact, the
-  // delegate blends what was measured, and the thesis' figures ride along.
+  // Key offsets (Tables 7.1, 7.2): 40 keys beat 5, the keys themselves are exact, the
+  // delegate draws the blend that was measured, and the thesis' figures ride along.
   for (const char* id : {"key_offsets_straight", "key_offsets_edge"}) {
     const auto& k = knobs[id];
     EXPECT_EQ(Cell(k, 0, "keys"), 5.0) << id;
-    EXPECT_EQ(Cell(k, 1, "keys"), 10.0) << id;
-    EXPECT_GT(Cell(k, 0, "max_error"), Cell(k, 1, "max_error")) << id;
+    EXPECT_EQ(Cell(k, 1, "keys"), 40.0) << id;
+    EXPECT_GT(Cell(k, 0, "max_error"), 2 * Cell(k, 1, "max_error")) << id;
     EXPECT_GT(Cell(k, 1, "max_error"), 0.0) << id;
     EXPECT_EQ(Cell(k, 0, "in_between"), 43.0) << id;
+    EXPECT_EQ(Cell(k, 1, "in_between"), 8.0) << id;
     for (size_t r = 0; r < 2; ++r) {
       EXPECT_LT(Cell(k, r, "max_at_keys"), 1e-5) << id << " row " << r;
       EXPECT_LT(Cell(k, r, "delegate_blend_diff"), 1e-5) << id << " row " << r;
@@ -104,7 +105,7 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
     }
   }
   EXPECT_EQ(Cell(knobs["key_offsets_straight"], 0, "thesis_max_error"), 0.386);
-  EXPECT_EQ(Cell(knobs["key_offsets_edge"], 1, "thesis_max_error"), 0.1304);
+  EXPECT_EQ(Cell(knobs["key_offsets_edge"], 1, "thesis_max_error"), 0.0104);
   fs::remove_all(out);
 }
 

@@ -206,8 +206,10 @@ struct Sequence {
 
   // Frames first..last after one warm-up frame: *totalMs sums sync + Render per frame (what
   // playing the sequence costs), *syncMs the sync part, *medianMs the median Render call.
+  // `afterSync` (optional) sees the synced index before each frame renders.
   bool Play(RenderDelegate& delegate, const RenderRequest& request, double* totalMs, double* syncMs,
-            double* medianMs, std::string* error) {
+            double* medianMs, std::string* error,
+            const std::function<void(double)>& afterSync = nullptr) {
     RenderResult result;
     std::vector<double> renderMs;
     *totalMs = *syncMs = 0;
@@ -219,6 +221,7 @@ struct Sequence {
       index->SetTime(stats.frame);
       index->Sync(-1, stats);
       const double sync = MsSince(start);
+      if (afterSync && !warmUp) afterSync(stats.frame);
       const auto renderStart = Clock::now();
       if (!delegate.Render(*index, *scene, request, stats, &result, diag)) {
         *error = "render failed: " + ErrorText(diag);
@@ -309,7 +312,7 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
   table->defaultRow = -1;  // no default: the number of keys is the artist's choice
 
   const std::vector<int> keyCounts =
-      options.quick ? std::vector<int>{5, 10} : std::vector<int>{5, 10, 20, 40};
+      options.quick ? std::vector<int>{5, 40} : std::vector<int>{5, 10, 20, 40};
   for (int K : keyCounts) {
     const std::vector<double> keyFrames = EvenKeyFrames(kFirstFrame, kLastFrame, K);
     // Authoring: what each key's painting produces, truth - original at that frame.
@@ -330,26 +333,22 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
                                      KeyedOffsetText(keyFrames, offsets), options.resolution),
                            error);
     if (!keyed) return false;
-    // The scene delegate's primvar (what MeshPrim::SyncPrimvars uploads) against the blend the
-    // error was measured with.
+    // What the synced mesh hands the GPU each frame (per draw vertex, scheme none: draw vertex
+    // -> coarse vertex) against the blend the error was measured with.
     const Attribute blend = KeyOffsetAttribute(keyFrames, offsets);
     double delegateDiff = 0;
-    for (double f : frames) {
-      keyed->scene->SetTime(f);
-      const std::optional<Primvar> pv =
-          keyed->scene->GetPrimvar("/World/Model", "stylized:diffuseOffset");
-      const std::vector<float> got = pv ? pv->FlattenedFloats() : std::vector<float>();
-      const std::vector<float> want = BlendKeyOffsets(blend, f);
-      if (got.size() != want.size()) {
-        *error = spec.id + ": the delegate reads " + std::to_string(got.size()) +
-                 " offsets at frame " + Num(f) + ", " + std::to_string(want.size()) + " authored";
-        return false;
-      }
-      for (size_t v = 0; v < got.size(); ++v)
-        delegateDiff = std::max(delegateDiff, double(std::abs(got[v] - want[v])));
-    }
+    auto check = [&](double frame) {
+      const MeshPrim& mesh = *keyed->index->meshes().at("/World/Model");
+      const std::vector<float>& got = mesh.drawData().attributes[int(DrawAttribute::DiffuseOffset)];
+      const std::vector<int>& coarse = mesh.refiner().DrawVertexRefinedVertex();
+      const std::vector<float> want = BlendKeyOffsets(blend, frame);
+      if (got.size() != coarse.size()) delegateDiff = 1e30;  // offsets missing
+      for (size_t d = 0; d < got.size() && d < coarse.size(); ++d)
+        delegateDiff = std::max(delegateDiff, double(std::abs(got[d] - want.at(coarse[d]))));
+    };
     double sequenceMs = 0, syncMs = 0, medianMs = 0;
-    if (!keyed->Play(delegate, request, &sequenceMs, &syncMs, &medianMs, error)) return false;
+    if (!keyed->Play(delegate, request, &sequenceMs, &syncMs, &medianMs, error, check))
+      return false;
     table->settings.push_back(std::to_string(keyFrames.size()) + " keys");
     table->values.push_back({double(keyFrames.size()), e.max, e.mean, spec.thesis.at(K),
                              double(e.worstFrame), double(e.inBetweenFrames), e.maxAtKeys, authorMs,
@@ -382,8 +381,9 @@ std::vector<std::string> CommonNotes() {
       "sequence_ms: the 48 frames of the keyed stage through the real delegate (sync + "
       "RenderDelegate::Render per frame, after a warm-up frame; sync_ms is the sync part, "
       "where the key blend happens); ms_frame: median Render call; procedural_*: the same for "
-      "the procedural stage drawing the truth; delegate_blend_diff: max |SceneDelegate "
-      "primvar - measured blend| over all frames (the renderer blends what was measured)"};
+      "the procedural stage drawing the truth; delegate_blend_diff: max |offset the synced "
+      "mesh uploads per draw vertex - measured blend| over the 48 frames (the renderer draws "
+      "what was measured)"};
 }
 
 }  // namespace

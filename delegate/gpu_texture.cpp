@@ -41,8 +41,20 @@ void GpuTexture::SetFilter(GpuFilter filter) {
                                                    : GL_LINEAR);
   glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER,
                       filter == GpuFilter::Nearest ? GL_NEAREST : GL_LINEAR);
-  glTextureParameterf(id_, GL_TEXTURE_MAX_ANISOTROPY,
-                      filter == GpuFilter::Anisotropic ? 16.0f : 1.0f);
+  // Without the extension the parameter is an invalid enum: leave it (Anisotropic = trilinear).
+  const float maxAnisotropy = MaxTextureAnisotropy();
+  if (maxAnisotropy > 1.0f)
+    glTextureParameterf(id_, GL_TEXTURE_MAX_ANISOTROPY,
+                        filter == GpuFilter::Anisotropic ? std::min(16.0f, maxAnisotropy) : 1.0f);
+}
+
+float MaxTextureAnisotropy() {
+  if (epoxy_gl_version() < 46 && !epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") &&
+      !epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic"))
+    return 1.0f;
+  GLfloat value = 1.0f;
+  glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &value);
+  return std::max(1.0f, value);
 }
 
 }  // namespace hds

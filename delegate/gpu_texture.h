@@ -10,6 +10,10 @@ namespace hds {
 
 enum class GpuFilter { Nearest, Bilinear, Trilinear, Anisotropic };
 
+// The largest GL_TEXTURE_MAX_ANISOTROPY of the current context (core in GL 4.6, else
+// GL_ARB/EXT_texture_filter_anisotropic); 1 when it has none (Anisotropic is then trilinear).
+float MaxTextureAnisotropy();
+
 class GpuTexture {
  public:
   explicit GpuTexture(const Texture& texture, GpuFilter filter = GpuFilter::Trilinear,

@@ -184,11 +184,14 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
     const LitSphereMaterial& ls = material.material().litSphere;
     // Bilinear, level 0, as ShadeLitSpherePixel samples: the map coordinates jump across a few
     // pixels near N = -L and at silhouettes, where mip levels would blur the painted map.
-    diffuse =
-        TextureFor(ls.diffuseMap, TextureRole::Color, diag, stats, GpuFilter::Bilinear, false);
+    // RenderRequest::litSphereFilter overrides it (bench accuracy).
+    static const GpuFilter kMapFilters[] = {GpuFilter::Bilinear, GpuFilter::Nearest,
+                                            GpuFilter::Bilinear, GpuFilter::Trilinear,
+                                            GpuFilter::Anisotropic};
+    const GpuFilter mapFilter = kMapFilters[int(frame.request->litSphereFilter)];
+    diffuse = TextureFor(ls.diffuseMap, TextureRole::Color, diag, stats, mapFilter, false);
     if (!diffuse) return BindMaterial(index, index.MaterialFor(""), frame, diag, stats, error);
-    specular =
-        TextureFor(ls.specularMap, TextureRole::Color, diag, stats, GpuFilter::Bilinear, false);
+    specular = TextureFor(ls.specularMap, TextureRole::Color, diag, stats, mapFilter, false);
     // Strokes keep their mip chain: st is smooth, so the level is too, and minified hatching
     // fades to 0.5 (no offset) instead of aliasing; where the stroke map is magnified this is
     // the reference's bilinear lookup.

@@ -9,6 +9,10 @@ namespace hds {
 
 enum class EdgeFieldMethod { Exact, Sparse };
 enum class ColorPrecision { Float32, Float16 };
+// Filtering of the lit-sphere diffuse and specular map lookups. Default is bilinear on level 0,
+// as the CPU reference (ShadeLitSpherePixel) samples; the others exist for `bench accuracy`.
+// Anisotropic is 16x (capped at what the driver offers; trilinear where it offers none).
+enum class MapFilter { Default, Nearest, Bilinear, Trilinear, Anisotropic };
 
 struct RenderRequest {
   glm::ivec2 resolution = glm::ivec2(0);  // 0: the render settings' resolution
@@ -18,6 +22,7 @@ struct RenderRequest {
   EdgeFieldMethod edgeMethod = EdgeFieldMethod::Exact;
   int edgeSamples = 0;  // 0: the render settings' stylized:edge:samples (sparse method)
   ColorPrecision precision = ColorPrecision::Float32;
+  MapFilter litSphereFilter = MapFilter::Default;
   // Replace every material with a bare Lambert shader (benchmarks: the cost of cel shading
   // against the plainest pass over the same geometry).
   bool bareLambert = false;

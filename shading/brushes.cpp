@@ -86,9 +86,13 @@ std::vector<float> BoundaryBrush(const OffsetMesh& mesh, const std::vector<float
   std::vector<float> result = offsets;
   if (regionD.empty()) return result;
 
-  // Constraint points on mesh edges, by linear interpolation along the edge (4.5.3).
+  // Constraint points on mesh edges, by linear interpolation along the edge (4.5.3); with
+  // constraintStride N only every Nth crossing of each kind is kept.
   std::vector<glm::dvec3> points;
   std::vector<double> values;
+  const int stride = std::max(1, settings.constraintStride);
+  int crossings[3] = {0, 0, 0};  // dC, dD, the band's light/dark boundary
+  auto keep = [&](int kind) { return crossings[kind]++ % stride == 0; };
   for (const OffsetMesh::Edge& e : mesh.Edges()) {
     const double da = distance[e.a], db = distance[e.b];
     if (!std::isfinite(da) || !std::isfinite(db)) continue;
@@ -98,14 +102,14 @@ std::vector<float> BoundaryBrush(const OffsetMesh& mesh, const std::vector<float
     if (inC(e.a) != inC(e.b)) {
       const double s = (radiusC - da) / (db - da);
       const double g = ga + s * (gb - ga);
-      if (IsLit(g, d0) != light) {
+      if (IsLit(g, d0) != light && keep(0)) {
         points.push_back(along(s));
         values.push_back(d0 - g);  // Eq. 4.5: L.N + o_{k+1} = d0 on the new boundary
       }
     }
     if (settings.bandWidth > 0.0) {
       // dD: o_{k+1} = o_k where the band ends (S - D_k in Eq. 4.5).
-      if (inD(e.a) != inD(e.b)) {
+      if (inD(e.a) != inD(e.b) && keep(1)) {
         points.push_back(along((radiusD - da) / (db - da)));
         values.push_back(0.0);
       }
@@ -113,7 +117,7 @@ std::vector<float> BoundaryBrush(const OffsetMesh& mesh, const std::vector<float
       if (IsLit(ga, d0) != IsLit(gb, d0)) {
         const double s = (d0 - ga) / (gb - ga);
         const double d = da + s * (db - da);
-        if (d > radiusC && d <= radiusD) {
+        if (d > radiusC && d <= radiusD && keep(2)) {
           points.push_back(along(s));
           values.push_back(0.0);
         }

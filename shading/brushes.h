@@ -50,6 +50,10 @@ struct BrushSettings {
   int maxRefinements = 3;
   bool enforceSides = true;
   double interiorMargin = 0.02;
+  // Boundary brush, constraint density: keep the boundary point of every Nth crossing edge of
+  // each kind (dC, dD, the band's light/dark boundary) in the first solve; 1 = every edge
+  // (Eq. 4.5 as written). A speed knob for dense meshes, swept by `bench accuracy`.
+  int constraintStride = 1;
   RbfOptions rbf;
 };
 

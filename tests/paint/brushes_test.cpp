@@ -107,6 +107,24 @@ TEST(BoundaryBrush, ReportCountsTheRbfsWrongSideHonestly) {
   EXPECT_EQ(report.enforcedVertices, 0);
 }
 
+TEST(BoundaryBrush, ConstraintStrideKeepsEveryNthCrossingOfEachKind) {
+  Scene scene;
+  const std::vector<glm::dvec3> centerline = {SpherePoint(60, 40), SpherePoint(60, 110)};
+  BrushSettings settings = Boundary(PaintMode::Light, 0.12, 0.1);
+  PaintReport every, fourth;
+  ApplyBrush(scene.mesh, scene.brightness, scene.offsets, centerline, settings, &every);
+  settings.constraintStride = 4;
+  const std::vector<float> after =
+      ApplyBrush(scene.mesh, scene.brightness, scene.offsets, centerline, settings, &fourth);
+  ASSERT_TRUE(fourth.ok) << fourth.error;
+  // ceil(n_k / 4) per kind, three kinds: between n/4 and n/4 + 3.
+  EXPECT_GT(every.constraints, 40);
+  EXPECT_GE(fourth.constraints, every.constraints / 4);
+  EXPECT_LE(fourth.constraints, every.constraints / 4 + 3);
+  // The refinements and enforcing still give the sides Eq. 4.4 asks for.
+  ExpectBoundaryStroke(scene, scene.offsets, after, centerline, settings, fourth);
+}
+
 TEST(BoundaryBrush, StrokeAcrossTheTerminatorAndStrokesAccumulate) {
   Scene scene;
   const std::vector<glm::dvec3> first = {SpherePoint(60, 40), SpherePoint(60, 110)};

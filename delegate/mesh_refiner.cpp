@@ -13,10 +13,16 @@
 #include <map>
 #include <mutex>
 
+#include "delegate/limit_tessellator.h"
+#include "delegate/primvar_rows.h"
+
 namespace hds {
 
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
+
+using rows::FixedRow;
+using rows::WithRows;
 
 namespace {
 
@@ -36,52 +42,6 @@ void InstallFarCallbacks() {
     Far::SetErrorCallback(CollectFarError);
     Far::SetWarningCallback(CollectFarWarning);
   });
-}
-
-// Row views over float arrays: the primvar types Far::StencilTable and Far::PrimvarRefiner
-// interpolate (Clear + AddWithWeight). Common widths get fixed-size rows so the weighted sums
-// unroll; measured about twice as fast as Osd::CpuEvaluator's generic-width kernel for xyz.
-template <int W>
-struct FixedRow {
-  float v[W];
-  void Clear() {
-#pragma GCC unroll 4
-    for (int i = 0; i < W; ++i) v[i] = 0.0f;
-  }
-  void AddWithWeight(const FixedRow& src, float weight) {
-#pragma GCC unroll 4
-    for (int i = 0; i < W; ++i) v[i] += weight * src.v[i];
-  }
-};
-struct FloatRow {
-  float* data;
-  int width;
-  void Clear() { std::fill(data, data + width, 0.0f); }
-  void AddWithWeight(const FloatRow& src, float weight) {
-    for (int i = 0; i < width; ++i) data[i] += weight * src.data[i];
-  }
-};
-struct FloatRows {
-  float* base;
-  int width;
-  FloatRow operator[](int i) const { return {base + size_t(i) * width, width}; }
-};
-
-// Calls fn(srcRows, dstRows) with row views of `width` floats.
-template <class Fn>
-void WithRows(const float* src, float* dst, int width, Fn&& fn) {
-  switch (width) {
-    case 1:
-      return fn(reinterpret_cast<const FixedRow<1>*>(src), reinterpret_cast<FixedRow<1>*>(dst));
-    case 2:
-      return fn(reinterpret_cast<const FixedRow<2>*>(src), reinterpret_cast<FixedRow<2>*>(dst));
-    case 3:
-      return fn(reinterpret_cast<const FixedRow<3>*>(src), reinterpret_cast<FixedRow<3>*>(dst));
-    case 4:
-      return fn(reinterpret_cast<const FixedRow<4>*>(src), reinterpret_cast<FixedRow<4>*>(dst));
-    default:
-      return fn(FloatRows{const_cast<float*>(src), width}, FloatRows{dst, width});
-  }
 }
 
 // Records the limit tangent masks Far::PrimvarRefiner::Limit applies, as sparse rows: a
@@ -216,9 +176,11 @@ struct MeshRefiner::Impl {
   std::vector<int> triangleCoarseFace;
   std::vector<int> drawRefinedVertex;
   std::vector<std::vector<int>> drawFVarValue;
+  std::unique_ptr<LimitTessellator> limit;  // limit evaluation; null for uniform refinement
 
   const Far::TopologyLevel& Finest() const { return refiner->GetLevel(level); }
-  int RefinedVertices() const { return Finest().GetNumVertices(); }
+  int RefinedVertices() const { return limit ? limit->SampleCount() : Finest().GetNumVertices(); }
+  void BuildLimitDrawMesh();
 
   bool Validate(std::string* error) const;
   bool BuildRefiner(std::string* error);
@@ -584,6 +546,14 @@ bool MeshRefiner::Build(const RefinerInput& in, std::string* error) {
   for (int v : in.topology.faceVertexIndices) maxIndex = std::max(maxIndex, v);
   m.coarseVertices = in.coarseVertexCount >= 0 ? in.coarseVertexCount : maxIndex + 1;
   m.level = in.topology.scheme == SubdivisionScheme::None ? 0 : in.level;
+  const bool smooth = in.topology.scheme == SubdivisionScheme::CatmullClark ||
+                      in.topology.scheme == SubdivisionScheme::Loop;
+  if (in.limitTessellation > 0) {
+    // Bilinear faces are their own limit: a uniform grid of N = 2^level per side.
+    m.level = 0;
+    if (in.topology.scheme == SubdivisionScheme::Bilinear)
+      while ((1 << m.level) < in.limitTessellation) ++m.level;
+  }
   bool ok = true;
   if (m.level < 0 || m.level > 10)
     ok = Fail(error, "refinement level " + std::to_string(in.level) + " is outside 0..10");
@@ -594,14 +564,35 @@ bool MeshRefiner::Build(const RefinerInput& in, std::string* error) {
     impl_ = std::make_unique<Impl>();
     return false;
   }
+  if (in.limitTessellation > 0 && smooth) {
+    m.limit = std::make_unique<LimitTessellator>();
+    if (!m.limit->Build(*m.refiner, in.limitTessellation, in.topology.leftHanded, error)) {
+      impl_ = std::make_unique<Impl>();
+      return false;
+    }
+    m.BuildLimitDrawMesh();
+    return true;
+  }
   m.BuildStencils();
   m.BuildDrawMesh();
   m.RecordLimitTangentMasks();
   return true;
 }
 
+// Samples are draw vertices and, per face-varying channel, values: no gathers, no seams.
+void MeshRefiner::Impl::BuildLimitDrawMesh() {
+  triangles = limit->Triangles();
+  triangleCoarseFace = limit->TriangleCoarseFace();
+  drawRefinedVertex.resize(size_t(limit->SampleCount()));
+  for (int i = 0; i < limit->SampleCount(); ++i) drawRefinedVertex[size_t(i)] = i;
+  drawFVarValue.assign(input.faceVaryingIndices.size(), drawRefinedVertex);
+}
+
 bool MeshRefiner::IsBuilt() const { return impl_->refiner != nullptr; }
 int MeshRefiner::Level() const { return impl_->level; }
+int MeshRefiner::LimitTessellation() const {
+  return impl_->limit ? impl_->input.limitTessellation : 0;
+}
 int MeshRefiner::CoarseVertexCount() const { return impl_->refiner ? impl_->coarseVertices : 0; }
 int MeshRefiner::RefinedVertexCount() const {
   return impl_->refiner ? impl_->RefinedVertices() : 0;
@@ -616,12 +607,14 @@ int MeshRefiner::CoarseFaceVaryingValueCount(int channel) const {
   return impl_->coarseFVarValues.at(size_t(channel));
 }
 int MeshRefiner::RefinedFaceVaryingValueCount(int channel) const {
+  if (impl_->limit) return impl_->limit->SampleCount();
   return impl_->Finest().GetNumFVarValues(channel);
 }
 
 void MeshRefiner::RefineVertex(const float* coarse, int width, std::vector<float>* refined) const {
   const Impl& m = *impl_;
   if (!m.refiner) return refined->clear();
+  if (m.limit) return m.limit->Evaluate(0, 0, coarse, width, refined);
   if (m.level == 0) return refined->assign(coarse, coarse + size_t(m.coarseVertices) * width);
   if (!m.vertexStencils) return m.LevelByLevel(0, 0, coarse, width, refined);
   refined->resize(size_t(m.RefinedVertices()) * width);
@@ -631,6 +624,7 @@ void MeshRefiner::RefineVertex(const float* coarse, int width, std::vector<float
 void MeshRefiner::RefineVarying(const float* coarse, int width, std::vector<float>* refined) const {
   const Impl& m = *impl_;
   if (!m.refiner) return refined->clear();
+  if (m.limit) return m.limit->Evaluate(1, 0, coarse, width, refined);
   if (m.level == 0) return refined->assign(coarse, coarse + size_t(m.coarseVertices) * width);
   if (!m.varyingStencils) return m.LevelByLevel(1, 0, coarse, width, refined);
   refined->resize(size_t(m.RefinedVertices()) * width);
@@ -642,6 +636,7 @@ void MeshRefiner::RefineFaceVarying(int channel, const float* coarseValues, int 
   const Impl& m = *impl_;
   if (!m.refiner || channel < 0 || channel >= int(m.input.faceVaryingIndices.size()))
     return refined->clear();
+  if (m.limit) return m.limit->Evaluate(2, channel, coarseValues, width, refined);
   if (m.level == 0)
     return refined->assign(coarseValues,
                            coarseValues + size_t(m.coarseFVarValues[channel]) * width);
@@ -666,7 +661,7 @@ const std::vector<int>& MeshRefiner::TriangleCoarseFace() const {
 }
 int MeshRefiner::DrawVertexCount() const { return int(impl_->drawRefinedVertex.size()); }
 bool MeshRefiner::DrawVerticesAreRefinedVertices() const {
-  return impl_->input.faceVaryingIndices.empty();
+  return impl_->input.faceVaryingIndices.empty() || impl_->limit;
 }
 const std::vector<int>& MeshRefiner::DrawVertexRefinedVertex() const {
   return impl_->drawRefinedVertex;
@@ -695,14 +690,23 @@ void MeshRefiner::GatherFaceVaryingToDraw(int channel, const std::vector<float>&
   Gather(impl_->drawFVarValue.at(size_t(channel)), perRefinedValue, width, perDrawVertex);
 }
 
-bool MeshRefiner::HasLimitNormals() const { return !impl_->tangentPattern.empty(); }
+bool MeshRefiner::HasLimitNormals() const { return impl_->limit || !impl_->tangentPattern.empty(); }
+
+void MeshRefiner::LimitNormals(const float* coarsePoints, std::vector<float>* normals) const {
+  const Impl& m = *impl_;
+  if (!m.refiner) return normals->clear();
+  if (m.limit) return m.limit->Normals(coarsePoints, normals);
+  std::vector<float> refined;
+  RefineVertex(coarsePoints, 3, &refined);
+  ComputeNormals(refined, normals);
+}
 
 void MeshRefiner::ComputeNormals(const std::vector<float>& refinedPositions,
                                  std::vector<float>* normals) const {
   const Impl& m = *impl_;
   const int n = m.refiner ? m.RefinedVertices() : 0;
   if (!m.refiner || refinedPositions.size() < size_t(n) * 3) return normals->clear();
-  if (!HasLimitNormals()) return m.AreaWeightedNormals(refinedPositions.data(), normals);
+  if (m.limit || !HasLimitNormals()) return m.AreaWeightedNormals(refinedPositions.data(), normals);
 
   using Row = FixedRow<3>;
   const Row* p = reinterpret_cast<const Row*>(refinedPositions.data());
@@ -736,6 +740,7 @@ void MeshRefiner::LimitPositions(const float* coarsePoints, std::vector<float>* 
                                  std::vector<float>* tangent1, std::vector<float>* tangent2) const {
   const Impl& m = *impl_;
   if (!m.refiner) return limit->clear();
+  if (m.limit) return m.limit->Evaluate(0, 0, coarsePoints, 3, limit, tangent1, tangent2);
   std::vector<float> refined;
   RefineVertex(coarsePoints, 3, &refined);
   const int n = m.RefinedVertices();

@@ -32,6 +32,12 @@ struct RefinerInput {
   // in faceVertexIndices layout. Channel c's coarse data has 1 + max(index) values.
   std::vector<std::vector<int>> faceVaryingIndices;
   RefinementPath path = RefinementPath::LevelByLevel;
+  // 0: uniform refinement to `level` (the renderer's path). N > 0: patch/limit evaluation
+  // (delegate/limit_tessellator.h): catmullClark and loop faces are drawn as N×N grids of
+  // samples of the limit surface per ptex face, normals from the patch derivatives, primvars
+  // through their patches; `level` is unused. Bilinear and none are their own limit surface:
+  // uniform level ceil(log2 N), and 0. Used by `bench accuracy`.
+  int limitTessellation = 0;
 };
 
 class MeshRefiner {
@@ -47,7 +53,8 @@ class MeshRefiner {
   bool Build(const RefinerInput& in, std::string* error);
   bool IsBuilt() const;
 
-  int Level() const;  // the effective level (0 for scheme none)
+  int Level() const;  // the effective level (0 for scheme none and for limit evaluation)
+  int LimitTessellation() const;  // N of limit evaluation, 0 for uniform refinement
   int CoarseVertexCount() const;
   int RefinedVertexCount() const;
   int CoarseFaceCount() const;
@@ -86,13 +93,18 @@ class MeshRefiner {
   // Unit normals per refined vertex for refined positions (3 floats each): limit normals
   // (cross product of the limit tangents) for catmullClark and loop, area-weighted face
   // normals of the refined triangles for bilinear and none, and wherever the limit tangents
-  // degenerate. Zero-area neighbourhoods take a neighbour's normal, never NaN.
+  // degenerate. Zero-area neighbourhoods take a neighbour's normal, never NaN. Under limit
+  // evaluation area-weighted over the sample triangles: LimitNormals gives the limit normals.
   void ComputeNormals(const std::vector<float>& refinedPositions,
                       std::vector<float>* normals) const;
   bool HasLimitNormals() const;
+  // Limit normals from the coarse points: under limit evaluation the patch derivatives at the
+  // samples (ComputeNormals only sees the samples); otherwise RefineVertex + ComputeNormals.
+  void LimitNormals(const float* coarsePoints, std::vector<float>* normals) const;
 
   // Limit-surface positions of the refined vertices (3 floats each) for coarse points: the
   // point of the limit surface each drawn vertex converges to. Optional tangents likewise.
+  // Under limit evaluation the samples themselves (and the patch derivatives d/du, d/dv).
   void LimitPositions(const float* coarsePoints, std::vector<float>* limit,
                       std::vector<float>* tangent1 = nullptr,
                       std::vector<float>* tangent2 = nullptr) const;

@@ -73,7 +73,7 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   for (auto& [path, mesh] : meshes_) {
     DirtyBits bits = tracker_.GetDirty(path);
     // A changed level is a topology change, whatever the tracker says.
-    mesh->Sync(delegate_, level, &bits, stats);
+    mesh->Sync(delegate_, level, &bits, stats, limitTessellation_);
     tracker_.Clean(path, Dirty::AllDirty);
   }
   stats.AddTime(

@@ -30,6 +30,9 @@ class RenderIndex {
   // Syncs every dirty prim; `levelOverride` >= 0 replaces the settings' subdivision level.
   // Records its time as the "sync" phase of `stats`.
   void Sync(int levelOverride, FrameStats& stats);
+  // N > 0: meshes drawn by patch/limit evaluation at tessellation rate N instead of uniform
+  // levels (RefinerInput::limitTessellation; `bench accuracy`). 0, the default: uniform.
+  void SetLimitTessellation(int rate) { limitTessellation_ = rate; }
 
   ChangeTracker& changeTracker() { return tracker_; }
   // Meshes are handed out mutable to the render delegate, which fills their GPU buffers.
@@ -54,6 +57,7 @@ class RenderIndex {
   std::optional<RenderSettingsData> settings_;
   bool settingsTimeVarying_ = false;
   bool settingsSynced_ = false;
+  int limitTessellation_ = 0;
 };
 
 }  // namespace hds

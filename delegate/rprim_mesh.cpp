@@ -46,14 +46,15 @@ int MeshPrim::ChannelFor(const std::string& primvarName) const {
   return it == channelPrimvars_.end() ? -1 : int(it - channelPrimvars_.begin());
 }
 
-void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats) {
+void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats,
+                    int limitTessellation) {
   DirtyBits bits = *dirtyBits;
   const int meshLevel = delegate.GetRefineLevel(path_);
   if (meshLevel >= 0) level = meshLevel;
-  if (level != builtLevel_) bits |= Dirty::Topology;
+  if (level != builtLevel_ || limitTessellation != builtLimit_) bits |= Dirty::Topology;
 
   if (bits & Dirty::Topology) {
-    if (!SyncTopology(delegate, level, stats)) {
+    if (!SyncTopology(delegate, level, limitTessellation, stats)) {
       *dirtyBits = Dirty::Clean;
       return;
     }
@@ -74,7 +75,8 @@ void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, Fr
   *dirtyBits = Dirty::Clean;
 }
 
-bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, FrameStats& stats) {
+bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, int limitTessellation,
+                            FrameStats& stats) {
   MeshTopology topology;
   if (!delegate.GetMeshTopology(path_, &topology)) {
     valid_ = false;
@@ -100,7 +102,8 @@ bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, FrameStats& stat
   }
 
   const int effectiveLevel = topology.scheme == SubdivisionScheme::None ? 0 : level;
-  if (refiner_.IsBuilt() && topology == topology_ && effectiveLevel == refiner_.Level() &&
+  if (refiner_.IsBuilt() && topology == topology_ && limitTessellation == builtLimit_ &&
+      (limitTessellation > 0 || effectiveLevel == refiner_.Level()) &&
       channels == channelPrimvars_) {
     builtLevel_ = level;
     return true;  // time-varying topology that did not actually change: keep the refiner
@@ -109,6 +112,7 @@ bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, FrameStats& stat
   RefinerInput input;
   input.topology = topology;
   input.level = effectiveLevel;
+  input.limitTessellation = limitTessellation;
   input.faceVaryingIndices = std::move(channelIndices);
   std::string error;
   MeshRefiner refiner;
@@ -121,6 +125,7 @@ bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, FrameStats& stat
   topology_ = std::move(topology);
   channelPrimvars_ = std::move(channels);
   builtLevel_ = level;
+  builtLimit_ = limitTessellation;
   valid_ = true;
   draw_.indices = refiner_.Triangles();
   draw_.drawVertexCount = refiner_.DrawVertexCount();
@@ -153,7 +158,10 @@ void MeshPrim::SyncPoints(SceneDelegate& delegate) {
   }
   if (!authoredNormals_) {
     std::vector<float> normals;
-    refiner_.ComputeNormals(refined, &normals);
+    if (refiner_.LimitTessellation() > 0)
+      refiner_.LimitNormals(&points[0].x, &normals);  // patch derivatives, not the samples
+    else
+      refiner_.ComputeNormals(refined, &normals);
     refiner_.GatherVertexToDraw(normals, 3, &draw_.attributes[int(DrawAttribute::Normal)]);
     changed_ |= 1u << int(DrawAttribute::Normal);
   }

@@ -22,8 +22,10 @@ class MeshPrim {
   // Reads what `*dirtyBits` says from the delegate, updates the draw data and clears the
   // bits. `level` is the subdivision level this frame asks for (settings/--subdiv; the
   // mesh's stylized:refineLevel wins). `neededPrimvars` holds what the bound materials read
-  // (e.g. "st"); offsets, normals and displayColor are always read.
-  void Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats);
+  // (e.g. "st"); offsets, normals and displayColor are always read. `limitTessellation` > 0
+  // draws by patch/limit evaluation instead (RefinerInput::limitTessellation; level unused).
+  void Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats,
+            int limitTessellation = 0);
 
   const std::string& path() const { return path_; }
   bool IsValid() const { return valid_; }
@@ -44,7 +46,7 @@ class MeshPrim {
   glm::vec3 boundsMax() const { return boundsMax_; }
 
  private:
-  bool SyncTopology(SceneDelegate& delegate, int level, FrameStats& stats);
+  bool SyncTopology(SceneDelegate& delegate, int level, int limitTessellation, FrameStats& stats);
   void SyncPoints(SceneDelegate& delegate);
   void SyncPrimvars(SceneDelegate& delegate);
   void SyncMaterials(SceneDelegate& delegate);
@@ -61,6 +63,7 @@ class MeshPrim {
   glm::dmat4 world_ = glm::dmat4(1.0);
   MeshTopology topology_;
   int builtLevel_ = -1;
+  int builtLimit_ = 0;  // the limitTessellation the refiner was built with
   MeshRefiner refiner_;
   // Primvars refined through face-varying channels (faceVarying and uniform ones), in
   // channel order; fixed when the topology is built.

@@ -25,10 +25,26 @@ def plot(knob, path):
     fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
     order = sorted(range(len(ms)), key=lambda i: ms[i])  # lines run left to right
 
-    def line(ys, style, color, label):
-        ax.plot([ms[i] for i in order], [ys[i] for i in order], style, color=color, label=label)
+    def line(ys, style, color, label, rows=None):
+        rows = [i for i in order if rows is None or i in rows]
+        ax.plot([ms[i] for i in rows], [ys[i] for i in rows], style, color=color, label=label)
 
-    line(err, "o-", "#3465a4", knob["error_column"])
+    # Settings of a second kind drawn as their own line (subdivision: limit evaluation).
+    family = FAMILIES.get(knob["id"])
+    if family and family[0] in knob["columns"]:
+        second = {i for i, v in enumerate(column(knob, family[0])) if v > 0}
+        first = set(range(len(ms))) - second
+        line(err, "o-", "#3465a4", knob["error_column"], first)
+        line(err, "o-", "#f57900", knob["error_column"] + " (" + family[1] + ")", second)
+        extra = SECOND_SERIES.get(knob["id"])
+        if extra in knob["columns"]:
+            line(column(knob, extra), "^--", "#3465a4", extra, first)
+            line(column(knob, extra), "^--", "#f57900", extra + " (" + family[1] + ")", second)
+    else:
+        line(err, "o-", "#3465a4", knob["error_column"])
+        extra = SECOND_SERIES.get(knob["id"])
+        if extra in knob["columns"]:
+            line(column(knob, extra), "^--", "#73d216", extra)
     # A second error series where the knob has one (edge field: against its own limit).
     own = knob["error_column"].replace("_abs", "") + "_vs_own_limit"
     if own in knob["columns"]:
@@ -78,7 +94,15 @@ BUDGETS = {
     # thesis' error maps show (Fig. 7.4, 7.5).
     "key_offsets_straight": ("max in-between brightness error", 0.1, 0.04, 0.02),
     "key_offsets_edge": ("max in-between brightness error", 0.1, 0.04, 0.02),
+    "texture_filter": ("mean display error (0..1)", 0.01, 0.004, 0.002),
+    # Painted vertices on the wrong side before the brush's refinements fix them.
+    "brush_constraints": ("wrong side after the first solve (% of D)", 2.0, 0.5, 0.1),
 }
+
+# A second error column drawn in the same plot (same units as the error column).
+SECOND_SERIES = {"subdivision": "terminator_px"}
+# Rows where this column is > 0 are another kind of setting, drawn as their own line.
+FAMILIES = {"subdivision": ("limit_rate", "limit evaluation")}
 
 
 def fmt(v):

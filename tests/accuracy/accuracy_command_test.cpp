@@ -53,8 +53,9 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
 
   std::map<std::string, nlohmann::json> knobs;
   for (const auto& k : j["knobs"]) knobs[k["id"].get<std::string>()] = k;
-  for (const char* id : {"subdivision", "supersample", "edge_field", "precision",
-                         "key_offsets_straight", "key_offsets_edge"}) {
+  for (const char* id :
+       {"subdivision", "supersample", "edge_field", "precision", "key_offsets_straight",
+        "key_offsets_edge", "texture_filter", "brush_constraints"}) {
     ASSERT_TRUE(knobs.count(id)) << id;
     const auto& k = knobs[id];
     EXPECT_GE(k["rows"].size(), 2u) << id;
@@ -72,6 +73,31 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
   EXPECT_GT(Cell(sub, 0, "limit_max"), 2 * Cell(sub, 1, "limit_max"));
   EXPECT_GT(Cell(sub, 0, "silhouette_px"), Cell(sub, 1, "silhouette_px"));
   EXPECT_LT(Cell(sub, 0, "draw_mb"), Cell(sub, 1, "draw_mb"));
+  EXPECT_GT(Cell(sub, 0, "terminator_px"), Cell(sub, 1, "terminator_px"));
+  EXPECT_GT(Cell(sub, 1, "terminator_pixels"), 0.0);
+  // Limit evaluation (the last row, N = 2): its samples are on the limit surface up to
+  // floating point, and it draws closer to the reference than the cage.
+  const size_t lim = sub["rows"].size() - 1;
+  EXPECT_EQ(sub["settings"][lim], "limit 2");
+  EXPECT_EQ(Cell(sub, lim, "limit_rate"), 2.0);
+  EXPECT_LT(Cell(sub, lim, "limit_max_pct"), 1e-3);
+  EXPECT_LT(Cell(sub, lim, "silhouette_px"), Cell(sub, 0, "silhouette_px"));
+  EXPECT_LT(Cell(sub, lim, "terminator_px"), Cell(sub, 0, "terminator_px"));
+  EXPECT_GT(Cell(sub, lim, "eval_ms"), 0.0);
+  // Lit-sphere map filtering: bilinear (the default) is closer to the supersampled reference
+  // than nearest.
+  const auto& tex = knobs["texture_filter"];
+  EXPECT_EQ(tex["settings"][tex["default"].get<int>()], "bilinear");
+  EXPECT_GT(Cell(tex, 0, "mean_abs"), Cell(tex, 1, "mean_abs"));
+  EXPECT_GT(Cell(tex, 1, "mean_abs"), 0.0);
+  // Brush constraints: every 4th crossing edge gives about a quarter of the constraints and
+  // leaves vertices on the wrong side that every edge does not; stride 1 is the reference.
+  const auto& brush = knobs["brush_constraints"];
+  EXPECT_EQ(Cell(brush, 0, "stride"), 1.0);
+  EXPECT_EQ(Cell(brush, 0, "differs_ref"), 0.0);
+  EXPECT_LE(Cell(brush, 1, "constraints"), Cell(brush, 0, "constraints") / 4 + 3);
+  EXPECT_GT(Cell(brush, 1, "wrong_side"), Cell(brush, 0, "wrong_side"));
+  EXPECT_GT(Cell(brush, 1, "differs_ref"), 0.0);
   // Supersampling: 2×2 is closer to the reference near boundaries than 1×1.
   const auto& ss = knobs["supersample"];
   EXPECT_GT(Cell(ss, 0, "boundary_mean_abs"), Cell(ss, 1, "boundary_mean_abs"));

@@ -187,6 +187,58 @@ TEST(EdgeField, SparseLimitIsTheNearestDissimilarPixelInTheDisk) {
   EXPECT_FLOAT_EQ(d[4 * w + 1], 3.0f);
 }
 
+TEST(NearestPointDistance, DistanceToTheClosestReferencePoint) {
+  // Reference: the 11^3 integer lattice over [0, 10]^3. (0.5, 0.5, 0.5) is sqrt(3)/2 from
+  // the nearest corner, (3, 4, 5.25) 0.25 from (3, 4, 5), (12, 0, 0) 2 from (10, 0, 0).
+  std::vector<float> reference;
+  for (int z = 0; z <= 10; ++z)
+    for (int y = 0; y <= 10; ++y)
+      for (int x = 0; x <= 10; ++x)
+        reference.insert(reference.end(), {float(x), float(y), float(z)});
+  const LimitDistance d =
+      NearestPointDistance({0.5f, 0.5f, 0.5f, 3, 4, 5.25f, 12, 0, 0}, reference);
+  EXPECT_EQ(d.vertices, 3u);
+  EXPECT_NEAR(d.max, 2.0, 1e-6);
+  EXPECT_NEAR(d.mean, (std::sqrt(3.0) / 2 + 0.25 + 2.0) / 3, 1e-6);
+  // Points on the reference are at distance 0.
+  EXPECT_EQ(NearestPointDistance(reference, reference).max, 0.0);
+}
+
+TEST(TerminatorErrorPixels, ShiftedTerminatorGivesTheShift) {
+  const int w = 64, h = 48;
+  std::vector<uint8_t> a(w * h), b(w * h), covered(w * h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      a[y * w + x] = x < 20;
+      b[y * w + x] = x < 23;
+    }
+  size_t differing = 0;
+  EXPECT_DOUBLE_EQ(TerminatorErrorPixels(a, b, covered, covered, w, h, &differing), 3.0);
+  EXPECT_EQ(differing, size_t(3 * h));
+  EXPECT_DOUBLE_EQ(TerminatorErrorPixels(a, a, covered, covered, w, h), 0.0);
+  // Only pixels covered in both count: uncovering the right half of one render changes neither
+  // the differing pixels (x < 23) nor the terminator lengths (the lit/unlit pairs near x = 20).
+  std::vector<uint8_t> half = covered;
+  for (int y = 0; y < h; ++y)
+    for (int x = 32; x < w; ++x) half[y * w + x] = 0;
+  EXPECT_DOUBLE_EQ(TerminatorErrorPixels(a, b, covered, half, w, h), 3.0);
+  // The silhouette itself is no terminator: lit everywhere it is covered gives 0.
+  std::vector<uint8_t> lit(w * h, 1);
+  EXPECT_DOUBLE_EQ(TerminatorErrorPixels(lit, lit, covered, half, w, h), 0.0);
+}
+
+TEST(ToneSideDifferences, CountsVerticesThatCrossTheThreshold) {
+  // brightness + offset against d0 = 0.5 (lit at >= d0): vertex 0 goes 0.1 -> 0.6 (dark to
+  // lit), vertex 1 goes 0.5 -> 0.4 (lit, exactly at d0, to dark), vertex 2 moves but stays lit,
+  // vertex 3 stays dark.
+  const std::vector<float> brightness = {0.1f, 0.5f, 0.9f, -0.3f};
+  const std::vector<float> a = {0.0f, 0.0f, 0.0f, 0.0f};
+  const std::vector<float> b = {0.5f, -0.1f, -0.3f, 0.7f};
+  EXPECT_EQ(ToneSideDifferences(brightness, a, b, 0.5), 2u);
+  EXPECT_EQ(ToneSideDifferences(brightness, a, a, 0.5), 0u);
+  EXPECT_EQ(ToneSideDifferences(brightness, a, b, 0.0), 1u);  // only vertex 3 crosses 0
+}
+
 TEST(Median, OddAndEven) {
   EXPECT_EQ(Median({3, 1, 2}), 2.0);
   EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);

@@ -17,7 +17,8 @@ const char* kUsage =
     "usage: hdstylized bench accuracy [--stage S] [--res WxH] [--quick] [--out DIR]\n"
     "                                 [--repeats N]\n"
     "  --stage S     stage for subdivision, supersampling, precision (default stages/demo.usda;\n"
-    "                the edge field always runs on stages/edge_cube.usda)\n"
+    "                the edge field always runs on stages/edge_cube.usda, map filtering on\n"
+    "                stages/litsphere_lookdev.usda, brush constraints on a sphere)\n"
     "  --res WxH     resolution (default 1280x720; --quick: 320x180)\n"
     "  --quick       two points per knob, small resolution, one timed frame (CI)\n"
     "  --out DIR     CSV/JSON/PNG folder (default docs/accuracy); the report goes to\n"
@@ -67,6 +68,8 @@ int RunBenchAccuracy(int argc, char** argv) {
   if (options.quick && !repeatsGiven) options.repeats = 1;
   if (options.stage.empty()) options.stage = SourcePath("stages/demo.usda");
   options.edgeStage = SourcePath("stages/edge_cube.usda");
+  options.litSphereStage = SourcePath("stages/litsphere_lookdev.usda");
+  options.strokeFile = SourcePath("stages/strokes/offsets_demo_strokes.json");
   const bool defaultOut = out.empty();
   if (defaultOut) out = "docs/accuracy";
   const std::string markdown = defaultOut ? "docs/accuracy.md" : out + "/accuracy.md";
@@ -89,7 +92,9 @@ int RunBenchAccuracy(int argc, char** argv) {
                                                   {"edge field", SweepEdgeField},
                                                   {"precision", SweepPrecision},
                                                   {"straight keys", SweepKeyOffsetsStraight},
-                                                  {"edge keys", SweepKeyOffsetsEdge}};
+                                                  {"edge keys", SweepKeyOffsetsEdge},
+                                                  {"texture filter", SweepTextureFilter},
+                                                  {"brush constraints", SweepBrushConstraints}};
   for (const auto& [name, sweep] : sweeps) {
     std::fprintf(stderr, "bench accuracy: %s ...\n", name);
     KnobTable table;

@@ -28,6 +28,56 @@ LimitDistance LimitSurfaceDistance(const MeshRefiner& refiner, const std::vector
   return out;
 }
 
+LimitDistance NearestPointDistance(const std::vector<float>& points,
+                                   const std::vector<float>& reference) {
+  LimitDistance out;
+  const size_t n = points.size() / 3, m = reference.size() / 3;
+  if (!n || !m) return out;
+  // A uniform grid over the reference points, about one point per cell; the search grows ring
+  // by ring until the nearest found is closer than any cell not yet visited.
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (size_t i = 0; i < m; ++i) {
+    const glm::dvec3 p(reference[3 * i], reference[3 * i + 1], reference[3 * i + 2]);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-12});
+  const int cells = std::clamp(int(std::cbrt(double(m))), 1, 256);
+  const double cell = extent / cells + 1e-12;
+  auto key = [&](const glm::dvec3& p) {
+    return glm::ivec3(
+        glm::clamp(glm::floor((p - lo) / cell), glm::dvec3(0), glm::dvec3(cells - 1)));
+  };
+  std::vector<std::vector<size_t>> grid(size_t(cells) * cells * cells);
+  auto slot = [&](glm::ivec3 k) { return (size_t(k.z) * cells + k.y) * cells + k.x; };
+  for (size_t i = 0; i < m; ++i)
+    grid[slot(key({reference[3 * i], reference[3 * i + 1], reference[3 * i + 2]}))].push_back(i);
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec3 p(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+    const glm::ivec3 c = key(p);
+    double best = 1e300;
+    for (int r = 0; r < cells; ++r) {
+      for (int z = std::max(0, c.z - r); z <= std::min(cells - 1, c.z + r); ++z)
+        for (int y = std::max(0, c.y - r); y <= std::min(cells - 1, c.y + r); ++y)
+          for (int x = std::max(0, c.x - r); x <= std::min(cells - 1, c.x + r); ++x) {
+            if (std::max({std::abs(x - c.x), std::abs(y - c.y), std::abs(z - c.z)}) != r)
+              continue;  // the shell of ring r only
+            for (size_t j : grid[slot({x, y, z})]) {
+              const glm::dvec3 q(reference[3 * j], reference[3 * j + 1], reference[3 * j + 2]);
+              best = std::min(best, glm::length(p - q));
+            }
+          }
+      if (best <= r * cell) break;  // cells of later rings are at least r * cell away
+    }
+    sum += best;
+    out.max = std::max(out.max, best);
+  }
+  out.vertices = n;
+  out.mean = sum / double(n);
+  return out;
+}
+
 size_t CoveragePerimeter(const std::vector<uint8_t>& mask, int width, int height) {
   auto at = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < width && y < height && mask[size_t(y) * width + x] != 0;
@@ -51,6 +101,33 @@ double SilhouetteErrorPixels(const std::vector<uint8_t>& a, const std::vector<ui
   const double perimeter =
       0.5 * double(CoveragePerimeter(a, width, height) + CoveragePerimeter(b, width, height));
   return perimeter > 0 ? double(diff) / perimeter : 0.0;
+}
+
+double TerminatorErrorPixels(const std::vector<uint8_t>& litA, const std::vector<uint8_t>& litB,
+                             const std::vector<uint8_t>& coveredA,
+                             const std::vector<uint8_t>& coveredB, int width, int height,
+                             size_t* differing) {
+  auto in = [&](int x, int y) {
+    const size_t i = size_t(y) * width + x;
+    return coveredA[i] != 0 && coveredB[i] != 0;
+  };
+  size_t diff = 0, lengthA = 0, lengthB = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      if (!in(x, y)) continue;
+      const size_t p = size_t(y) * width + x;
+      diff += (litA[p] != 0) != (litB[p] != 0);
+      // The pairs with the right and lower neighbour, each counted once.
+      for (const auto& [qx, qy] : {std::pair<int, int>{x + 1, y}, {x, y + 1}}) {
+        if (qx >= width || qy >= height || !in(qx, qy)) continue;
+        const size_t q = size_t(qy) * width + qx;
+        lengthA += (litA[p] != 0) != (litA[q] != 0);
+        lengthB += (litB[p] != 0) != (litB[q] != 0);
+      }
+    }
+  if (differing) *differing = diff;
+  const double length = 0.5 * double(lengthA + lengthB);
+  return length > 0 ? double(diff) / length : 0.0;
 }
 
 std::vector<float> ToDisplay(const std::vector<float>& linearRgba) {
@@ -173,6 +250,14 @@ FieldError EdgeIntensityError(const std::vector<float>& testDistance,
   e.meanBand = e.bandPixels ? sum / double(e.bandPixels) : 0.0;
   e.meanDistanceBias = e.bandPixels ? bias / double(e.bandPixels) : 0.0;
   return e;
+}
+
+size_t ToneSideDifferences(const std::vector<float>& brightness, const std::vector<float>& a,
+                           const std::vector<float>& b, double threshold) {
+  size_t n = 0;
+  for (size_t v = 0; v < std::min({brightness.size(), a.size(), b.size()}); ++v)
+    n += (double(brightness[v]) + a[v] >= threshold) != (double(brightness[v]) + b[v] >= threshold);
+  return n;
 }
 
 double Median(std::vector<double> values) {

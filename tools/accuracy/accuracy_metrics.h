@@ -18,6 +18,11 @@ struct LimitDistance {
   size_t vertices = 0;
 };
 LimitDistance LimitSurfaceDistance(const MeshRefiner& refiner, const std::vector<float>& coarse);
+// Distance of every point (xyz) to the nearest of `reference` (xyz): for limit evaluation, the
+// samples against exact limit points (PrimvarRefiner::Limit of the uniform level whose vertices
+// sit at the samples' parameters), which the samples should meet.
+LimitDistance NearestPointDistance(const std::vector<float>& points,
+                                   const std::vector<float>& reference);
 
 // Perimeter of a coverage mask (row-major, 1 = covered): the number of 4-adjacent pixel pairs
 // with one covered and one uncovered pixel (the image border counts as uncovered).
@@ -26,6 +31,14 @@ size_t CoveragePerimeter(const std::vector<uint8_t>& mask, int width, int height
 // pixels all around gives d; a square shifted sideways by 1 gives 0.5 (two of four sides).
 double SilhouetteErrorPixels(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
                              int width, int height, size_t* differing = nullptr);
+
+// Terminator error in pixels: over the pixels covered in both renders, |litA xor litB| / the
+// mean terminator length (4-adjacent covered pairs whose lit flags differ) of the two. A
+// terminator moved by d pixels gives d, as SilhouetteErrorPixels does for outlines.
+double TerminatorErrorPixels(const std::vector<uint8_t>& litA, const std::vector<uint8_t>& litB,
+                             const std::vector<uint8_t>& coveredA,
+                             const std::vector<uint8_t>& coveredB, int width, int height,
+                             size_t* differing = nullptr);
 
 // Linear RGBA -> display (sRGB-encoded, clamped to [0, 1]) RGBA; alpha kept.
 std::vector<float> ToDisplay(const std::vector<float>& linearRgba);
@@ -72,6 +85,11 @@ struct FieldError {
 };
 FieldError EdgeIntensityError(const std::vector<float>& testDistance,
                               const std::vector<float>& refDistance, float widthPixels);
+
+// Vertices whose tone side differs between two offset sets over one brightness term (L.N or
+// H.N): lit where brightness + offset >= threshold (Eq. 4.1), as the boundary brush decides.
+size_t ToneSideDifferences(const std::vector<float>& brightness, const std::vector<float>& a,
+                           const std::vector<float>& b, double threshold);
 
 double Median(std::vector<double> values);
 

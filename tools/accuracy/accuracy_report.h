@@ -19,6 +19,8 @@ namespace hds {
 struct AccuracyOptions {
   std::string stage;  // knobs 1, 2, 4 (edge field: stages/edge_cube.usda)
   std::string edgeStage;
+  std::string litSphereStage;  // lit-sphere map filtering (stages/litsphere_lookdev.usda)
+  std::string strokeFile;      // boundary-brush constraint density (stages/strokes/...)
   glm::ivec2 resolution{1280, 720};
   bool quick = false;  // two points per knob, small resolution (CI)
   int repeats = 5;     // frames per setting; times are medians
@@ -87,5 +89,9 @@ bool SweepKeyOffsetsStraight(RenderDelegate& delegate, const AccuracyOptions& op
                              KnobTable* table, std::string* error);
 bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& options,
                          KnobTable* table, std::string* error);
+bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
+                        std::string* error);
+bool SweepBrushConstraints(RenderDelegate& delegate, const AccuracyOptions& options,
+                           KnobTable* table, std::string* error);
 
 }  // namespace hds

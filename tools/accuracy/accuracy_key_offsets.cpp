@@ -280,10 +280,6 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
   RenderRequest request;
   request.resolution = options.resolution;
   request.supersample = 1;
-  double proceduralMs = 0, proceduralSync = 0, proceduralMedian = 0;
-  if (!procedural->Play(delegate, request, &proceduralMs, &proceduralSync, &proceduralMedian,
-                        error))
-    return false;
 
   table->id = spec.id;
   table->title = spec.title;
@@ -349,6 +345,11 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
     double sequenceMs = 0, syncMs = 0, medianMs = 0;
     if (!keyed->Play(delegate, request, &sequenceMs, &syncMs, &medianMs, error, check))
       return false;
+    // The procedural stage right after, so both see the same machine load.
+    double proceduralMs = 0, proceduralSync = 0, proceduralMedian = 0;
+    if (!procedural->Play(delegate, request, &proceduralMs, &proceduralSync, &proceduralMedian,
+                          error))
+      return false;
     table->settings.push_back(std::to_string(keyFrames.size()) + " keys");
     table->values.push_back({double(keyFrames.size()), e.max, e.mean, spec.thesis.at(K),
                              double(e.worstFrame), double(e.inBetweenFrames), e.maxAtKeys, authorMs,
@@ -381,7 +382,8 @@ std::vector<std::string> CommonNotes() {
       "sequence_ms: the 48 frames of the keyed stage through the real delegate (sync + "
       "RenderDelegate::Render per frame, after a warm-up frame; sync_ms is the sync part, "
       "where the key blend happens); ms_frame: median Render call; procedural_*: the same for "
-      "the procedural stage drawing the truth; delegate_blend_diff: max |offset the synced "
+      "the procedural stage drawing the truth, played right after each keyed sequence (same "
+      "machine load); delegate_blend_diff: max |offset the synced "
       "mesh uploads per draw vertex - measured blend| over the 48 frames (the renderer draws "
       "what was measured)"};
 }
@@ -418,6 +420,11 @@ bool SweepKeyOffsetsStraight(RenderDelegate& delegate, const AccuracyOptions& op
   spec.keyedAlpha = "0";
   spec.thesis = {{5, 0.386}, {10, 0.188}, {20, 0.0679}, {40, 0.0221}};
   spec.notes = CommonNotes();
+  spec.notes.push_back(
+      "Trend: the difference field truth - original travels with the light, and a linear blend "
+      "of two keys errs by about gap² / 8 × its second time derivative, so the error falls with "
+      "the widest gap between keys. Keys are whole frames: 20 keys leave gaps of 2-3 frames, 40 "
+      "keys gaps of 1-2, so the last doubling gains less than the earlier ones");
   spec.notes.insert(
       spec.notes.begin(),
       "A flat 2 × 1.4 panel (80 × 56 quads, normals +Z) under a SphereLight 0.4 above it that "
@@ -486,6 +493,12 @@ bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& option
   spec.keyedAlpha = "1";
   spec.thesis = {{5, 0.3743}, {10, 0.1304}, {20, 0.0386}, {40, 0.0104}};
   spec.notes = CommonNotes();
+  spec.notes.push_back(
+      "Trend: β^w and β^h are linear between their keys 1, 24, 48, so o^e(t) has a corner at "
+      "frame 24; an offset blend whose keys straddle frame 24 cuts that corner (worst_frame 24). "
+      "That is why 10 keys (22 and 27 around 24) can do worse than 5 (25 next to it); with 40 "
+      "keys frame 24 is a key and only the curvature of o^e in β^h between keys is left. Key "
+      "offsets need the edge animation's own key frames among theirs");
   spec.notes.insert(
       spec.notes.begin(),
       "A cube [-1, 1]^3 whose faces are separate 24 × 24 grids (flat normals, sharp creases "

@@ -94,7 +94,7 @@ BUDGETS = {
     # thesis' error maps show (Fig. 7.4, 7.5).
     "key_offsets_straight": ("max in-between brightness error", 0.1, 0.04, 0.02),
     "key_offsets_edge": ("max in-between brightness error", 0.1, 0.04, 0.02),
-    "texture_filter": ("mean display error (0..1)", 0.01, 0.004, 0.002),
+    "texture_filter": ("mean display error inside surfaces (0..1)", 0.05, 0.03, 0.02),
     # Painted vertices on the wrong side before the brush's refinements fix them.
     "brush_constraints": ("wrong side after the first solve (% of D)", 2.0, 0.5, 0.1),
 }

@@ -88,8 +88,9 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
   // than nearest.
   const auto& tex = knobs["texture_filter"];
   EXPECT_EQ(tex["settings"][tex["default"].get<int>()], "bilinear");
-  EXPECT_GT(Cell(tex, 0, "mean_abs"), Cell(tex, 1, "mean_abs"));
-  EXPECT_GT(Cell(tex, 1, "mean_abs"), 0.0);
+  EXPECT_EQ(tex["error_column"], "surface_mean_abs");
+  EXPECT_GT(Cell(tex, 0, "surface_mean_abs"), Cell(tex, 1, "surface_mean_abs"));
+  EXPECT_GT(Cell(tex, 1, "surface_mean_abs"), 0.0);
   // Brush constraints: every 4th crossing edge gives about a quarter of the constraints and
   // leaves vertices on the wrong side that every edge does not; stride 1 is the reference.
   const auto& brush = knobs["brush_constraints"];

@@ -227,6 +227,31 @@ TEST(TerminatorErrorPixels, ShiftedTerminatorGivesTheShift) {
   EXPECT_DOUBLE_EQ(TerminatorErrorPixels(lit, lit, covered, half, w, h), 0.0);
 }
 
+TEST(SurfaceMeanAbs, OnlyPixelsInsideOnePrimCount) {
+  // 8x6 image: prim 1 on x < 4, prim 2 on x >= 4, background on the top row. Inside a surface
+  // (3x3 of one id, off the image border): y 2..4 at x = 1, 2 (prim 1) and x = 5, 6 (prim 2).
+  const int w = 8, h = 6;
+  std::vector<float> id(w * h), ref(4 * w * h, 0.0f), test(4 * w * h, 0.0f);
+  for (int y = 1; y < h; ++y)
+    for (int x = 0; x < w; ++x) id[y * w + x] = x < 4 ? 1.0f : 2.0f;
+  // Off by 0.3 in R on prim 1, by 0.6 in G and B on prim 2, by 1 on the prim border x = 3, 4.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* t = &test[4 * (y * w + x)];
+      if (x == 3 || x == 4)
+        t[0] = t[1] = t[2] = 1.0f;
+      else if (x < 4)
+        t[0] = 0.3f;
+      else
+        t[1] = t[2] = 0.6f;
+    }
+  size_t pixels = 0;
+  // 6 pixels at 0.1 (0.3 / 3), 6 at 0.4 (1.2 / 3).
+  EXPECT_NEAR(SurfaceMeanAbs(test, ref, id, w, h, &pixels), 0.25, 1e-6);
+  EXPECT_EQ(pixels, 12u);
+  EXPECT_EQ(SurfaceMeanAbs(ref, ref, id, w, h), 0.0);
+}
+
 TEST(ToneSideDifferences, CountsVerticesThatCrossTheThreshold) {
   // brightness + offset against d0 = 0.5 (lit at >= d0): vertex 0 goes 0.1 -> 0.6 (dark to
   // lit), vertex 1 goes 0.5 -> 0.4 (lit, exactly at d0, to dark), vertex 2 moves but stays lit,

@@ -29,6 +29,7 @@ BrushRun Paint(const OffsetMesh& mesh, const std::vector<float>& brightness,
                int repeats) {
   BrushRun run;
   const std::vector<float> zero(mesh.VertexCount(), 0.0f);
+  ApplyBrush(mesh, brightness, zero, centerline, settings);  // warm-up: caches, allocations
   std::vector<double> ms;
   for (int i = 0; i < std::max(1, repeats); ++i) {
     const auto start = std::chrono::steady_clock::now();

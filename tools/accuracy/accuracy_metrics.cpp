@@ -181,6 +181,24 @@ ColorError CompareColor(const std::vector<float>& test, const std::vector<float>
   return e;
 }
 
+double SurfaceMeanAbs(const std::vector<float>& test, const std::vector<float>& ref,
+                      const std::vector<float>& id, int width, int height, size_t* pixels) {
+  double sum = 0;
+  size_t count = 0;
+  for (int y = 1; y + 1 < height; ++y)
+    for (int x = 1; x + 1 < width; ++x) {
+      const size_t p = size_t(y) * width + x;
+      bool inside = id[p] > 0.0f;
+      for (int j = -1; j <= 1 && inside; ++j)
+        for (int i = -1; i <= 1 && inside; ++i) inside = id[p + j * width + i] == id[p];
+      if (!inside) continue;
+      for (int c = 0; c < 3; ++c) sum += std::fabs(double(test[4 * p + c]) - ref[4 * p + c]) / 3.0;
+      ++count;
+    }
+  if (pixels) *pixels = count;
+  return count ? sum / double(count) : 0.0;
+}
+
 std::vector<float> BruteForceSeedDistance(const std::vector<uint8_t>& seeds, int width, int height,
                                           float cap) {
   std::vector<float> out(size_t(width) * height, cap);

@@ -56,6 +56,14 @@ struct ColorError {
 ColorError CompareColor(const std::vector<float>& test, const std::vector<float>& ref, int width,
                         int height);
 
+// Mean |RGB difference| (over the three channels, RGBA in) of `test` against `ref` over the
+// pixels inside a surface: the pixel and its 8 neighbours show the same prim (`id` > 0, one per
+// pixel, as RenderResult::id). Away from silhouettes and prim borders, where every one-sample
+// render aliases alike, so what differs there is shading (e.g. texture filtering).
+double SurfaceMeanAbs(const std::vector<float>& test, const std::vector<float>& ref,
+                      const std::vector<float>& id, int width, int height,
+                      size_t* pixels = nullptr);
+
 // Exact Euclidean distance (pixels, between pixel centers) of every pixel to the nearest seed,
 // by brute force over a window of radius `cap`; pixels with no seed within `cap` get `cap`
 // (the GPU field stores widthPixels + 1 there).

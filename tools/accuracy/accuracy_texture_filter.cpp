@@ -8,7 +8,6 @@
 #include "tools/accuracy/accuracy_report.h"
 
 namespace hds {
-
 bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                         std::string* error) {
   auto scene = AccuracyScene::Open(options.litSphereStage, error);
@@ -31,15 +30,18 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
   table->stage = options.litSphereStage;
   table->reference = std::to_string(referenceFactor) + "×" + std::to_string(referenceFactor) +
                      " supersampled render with trilinear map lookups";
-  table->columns = {"max_anisotropy",    "mean_abs",        "boundary_mean_abs", "max_abs",
-                    "pixels_over_1_255", "boundary_pixels", "ms_frame",          "shade_ms"};
+  table->columns = {"max_anisotropy",    "surface_mean_abs", "mean_abs",
+                    "boundary_mean_abs", "max_abs",          "pixels_over_1_255",
+                    "boundary_pixels",   "ms_frame",         "shade_ms"};
   table->timeColumn = "ms_frame";
-  table->errorColumn = "mean_abs";
+  table->errorColumn = "surface_mean_abs";
   table->notes = {
       "the diffuse and specular maps of every StylizedLitSphere material take the filter; "
       "stroke maps stay trilinear; one sample per pixel (no supersampling)",
       "colors compared as in the supersampling sweep (display space, RGB, 0..1); mean_abs over "
-      "every pixel (the maps cover the surfaces, not only their boundaries)",
+      "every pixel; surface_mean_abs over the pixels inside a surface (the pixel and its 8 "
+      "neighbours show the same prim): silhouettes alias alike under every filter at one "
+      "sample per pixel, inside the surfaces the map lookups make the difference",
       "shade_ms: the shading pass alone (where the lookups happen)",
       std::string("anisotropic: GL_TEXTURE_MAX_ANISOTROPY 16 (driver maximum ") +
           std::to_string(int(maxAnisotropy)) + ")" +
@@ -57,6 +59,7 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
         {MapFilter::Anisotropic, anisotropic ? "anisotropic 16x" : "anisotropic (= trilinear)"});
   }
   request.supersample = 1;
+  request.wantId = true;  // which pixels lie inside a surface
   for (const Setting& s : settings) {
     request.litSphereFilter = s.filter;
     double shadeMs = 0;
@@ -68,7 +71,9 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
     const double aniso =
         s.filter == MapFilter::Anisotropic ? std::min(16.0, double(maxAnisotropy)) : 1.0;
     table->settings.push_back(s.label);
-    table->values.push_back({aniso, e.meanAbs, e.meanAbsBoundary, e.maxAbs,
+    const double surface =
+        SurfaceMeanAbs(ToDisplay(result.color), reference, result.id, result.width, result.height);
+    table->values.push_back({aniso, surface, e.meanAbs, e.meanAbsBoundary, e.maxAbs,
                              double(e.pixelsOver1of255), double(e.boundaryPixels), ms, shadeMs});
   }
   return true;

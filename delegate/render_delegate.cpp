@@ -82,7 +82,9 @@ std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
 }
 
 RenderDelegate::~RenderDelegate() {
-  // GL objects go before the context that owns them.
+  // GL objects go before the context that owns them, deleted in it (another renderer's context
+  // may be current).
+  if (context_) context_->MakeCurrent(nullptr);
   textures_.clear();
   geometryBuffer_ = GlFramebuffer();
   shadeTarget_ = GlFramebuffer();
@@ -202,9 +204,11 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
     diffuse = TextureFor(material.diffuseTexture(), TextureRole::Color, diag, stats);
     if (diffuse) defines.push_back("HDS_DIFFUSE_TEXTURE");
     if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
+    if (material.useDisplayColor()) defines.push_back("HDS_DISPLAY_COLOR");
   }
   const bool edge = frame.edgeField && material.usesEdgeField();
   if (edge) defines.push_back("HDS_EDGE_FIELD");
+  for (std::string& d : material.VariantDefines(frame.lights)) defines.push_back(std::move(d));
   const GlProgram* program =
       shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
   if (!program) return nullptr;
@@ -338,6 +342,12 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
   frame.edgeSettings = settings.edge;
 
+  std::string contextError;
+  if (!context_->MakeCurrent(&contextError)) {  // one process may hold several renderers
+    diag.Error({}, "cannot make the GL context current: " + contextError);
+    return false;
+  }
+  const size_t programsBefore = shaders_->size();
   auto start = Clock::now();
   UploadMeshes(index, stats);
   stats.AddTime("upload", FinishAndMeasure(start));
@@ -390,10 +400,16 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
 
     start = Clock::now();
     const int samples = request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples;
+    // Only the edge materials' pixels read d_E: the field passes run around them.
+    const PixelRect needed =
+        request.edgeFieldWholeFrame
+            ? PixelRect::Whole(frame.internalWidth, frame.internalHeight)
+            : EdgeMaterialRect(index, glm::dmat4(frame.viewProjection), frame.eye,
+                               frame.internalWidth, frame.internalHeight);
     if (!edgeField_->Run(*shaders_, *image_, geometryBuffer_.ColorTexture(0),
                          geometryBuffer_.ColorTexture(1), frame.internalWidth, frame.internalHeight,
-                         widestEdge, frame.edgeSettings, request.edgeMethod, std::max(1, samples),
-                         &error))
+                         widestEdge, needed, frame.edgeSettings, request.edgeMethod,
+                         std::max(1, samples), &error))
       return fail("edge field pass");
     stats.passes.push_back("edgeField");
     stats.AddTime("edgeField", FinishAndMeasure(start));
@@ -419,6 +435,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   result->primPaths.clear();
   for (const auto& [path, mesh] : index.meshes()) result->primPaths.push_back(path);
   stats.AddTime("readback", FinishAndMeasure(start));
+  stats.compiledPrograms = int(shaders_->size() - programsBefore);
   return true;
 }
 

@@ -1,5 +1,6 @@
 #include "delegate/sprim_material.h"
 
+#include "delegate/shader_variant.h"
 #include "delegate/shading_uniforms.h"
 
 namespace hds {
@@ -66,11 +67,18 @@ float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
   return sl::hdsEdgeWidthPixels(thickness, imageHeight);
 }
 
+std::vector<std::string> MaterialPrim::VariantDefines(
+    const std::vector<sl::ShadingLight>& lights) const {
+  if (IsLitSphere()) return {};
+  std::vector<std::string> defines = LightVariantDefines(lights);
+  for (std::string& d : ToonVariantDefines(toonParams_)) defines.push_back(std::move(d));
+  return defines;
+}
+
 void MaterialPrim::SetUniforms(const GlProgram& program,
                                const std::vector<sl::ShadingLight>& lights) const {
   SetLightUniforms(program, "uLights", lights);
   program.SetUniform("uLightCount", int(lights.size()));
-  program.SetUniform("uUseDisplayColor", useDisplayColor_ ? 1 : 0);
   if (IsLitSphere()) {
     SetLitSphereUniforms(program, "uLitSphere", litSphereParams_);
     program.SetUniform("uStrokeTiling", material_.litSphere.strokeTiling);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "delegate/render_stats.h"  // ProcessCpuMs
+
 namespace hds {
 
 inline double Median(std::vector<double> v) {

@@ -25,14 +25,34 @@ def plot(knob, path):
     fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
     order = sorted(range(len(ms)), key=lambda i: ms[i])  # lines run left to right
 
-    def line(ys, style, color, label):
-        ax.plot([ms[i] for i in order], [ys[i] for i in order], style, color=color, label=label)
+    def line(ys, style, color, label, rows=None):
+        rows = [i for i in order if rows is None or i in rows]
+        ax.plot([ms[i] for i in rows], [ys[i] for i in rows], style, color=color, label=label)
 
-    line(err, "o-", "#3465a4", knob["error_column"])
+    # Settings of a second kind drawn as their own line (subdivision: limit evaluation).
+    family = FAMILIES.get(knob["id"])
+    if family and family[0] in knob["columns"]:
+        second = {i for i, v in enumerate(column(knob, family[0])) if v > 0}
+        first = set(range(len(ms))) - second
+        line(err, "o-", "#3465a4", knob["error_column"], first)
+        line(err, "o-", "#f57900", knob["error_column"] + " (" + family[1] + ")", second)
+        extra = SECOND_SERIES.get(knob["id"])
+        if extra in knob["columns"]:
+            line(column(knob, extra), "^--", "#3465a4", extra, first)
+            line(column(knob, extra), "^--", "#f57900", extra + " (" + family[1] + ")", second)
+    else:
+        line(err, "o-", "#3465a4", knob["error_column"])
+        extra = SECOND_SERIES.get(knob["id"])
+        if extra in knob["columns"]:
+            line(column(knob, extra), "^--", "#73d216", extra)
     # A second error series where the knob has one (edge field: against its own limit).
     own = knob["error_column"].replace("_abs", "") + "_vs_own_limit"
     if own in knob["columns"]:
         line(column(knob, own), "^--", "#73d216", own)
+    # The thesis' figures for the same settings where a knob repeats a thesis table.
+    if "thesis_" + knob["error_column"] in knob["columns"]:
+        line(column(knob, "thesis_" + knob["error_column"]), "v:", "#75507b",
+             "thesis_" + knob["error_column"])
     for label, x, y in zip(knob["settings"], ms, err):
         ax.annotate(label, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
     d = knob["default"]
@@ -40,7 +60,11 @@ def plot(knob, path):
         ax.plot([ms[d]], [err[d]], "s", markersize=11, markerfacecolor="none",
                 markeredgecolor="#cc0000", label="default: " + knob["settings"][d])
     ax.legend(fontsize=8)
-    ax.set_xlabel(knob["time_column"] + " (median)")
+    timed = "ms" in knob["time_column"]  # else a cost count (key offsets: keys painted)
+    ax.set_xlabel(knob["time_column"] + (" (median)" if timed else ""))
+    if not timed and min(ms) > 0 and min(err) > 0:
+        ax.set_xscale("log", base=2)  # counts that double: the error's order shows as a slope
+        ax.set_yscale("log")
     ax.set_ylabel(knob["error_column"])
     ax.set_title(knob["title"])
     ax.grid(True, alpha=0.3)
@@ -66,7 +90,19 @@ BUDGETS = {
     "supersample": ("mean boundary error (0..1)", 0.06, 0.02, 0.008),
     "edge_field": ("mean band error in E", 0.1, 0.03, 0.005),
     "precision": ("max display error (0..1)", 0.02, 1.0 / 255, 0.5 / 255),
+    # Max brightness error of the in-between frames; 0.04 and 0.02 are the thresholds the
+    # thesis' error maps show (Fig. 7.4, 7.5).
+    "key_offsets_straight": ("max in-between brightness error", 0.1, 0.04, 0.02),
+    "key_offsets_edge": ("max in-between brightness error", 0.1, 0.04, 0.02),
+    "texture_filter": ("mean display error inside surfaces (0..1)", 0.05, 0.03, 0.02),
+    # Painted vertices on the wrong side before the brush's refinements fix them.
+    "brush_constraints": ("wrong side after the first solve (% of D)", 2.0, 0.5, 0.1),
 }
+
+# A second error column drawn in the same plot (same units as the error column).
+SECOND_SERIES = {"subdivision": "terminator_px"}
+# Rows where this column is > 0 are another kind of setting, drawn as their own line.
+FAMILIES = {"subdivision": ("limit_rate", "limit evaluation")}
 
 
 def fmt(v):
@@ -135,7 +171,7 @@ def main():
                   os.path.join(a.out, knob["id"] + ".csv"), md_dir)), ""]
         sections += s
     lines += ["", "Each cell is the fastest setting whose error is within that use's budget "
-              "(the most accurate one when none is).", ""]
+              "(the most accurate one when none is); for key offsets the fewest keys.", ""]
     with open(a.md, "w") as f:
         f.write("\n".join(lines + sections))
 

@@ -159,6 +159,11 @@ TEST(EdgeField, IntensityErrorOfAOnePixelBias) {
   EXPECT_NEAR(e.max, 0.25, 1e-6);
   EXPECT_NEAR(e.meanDistanceBias, 1.0, 1e-6);
   EXPECT_EQ(EdgeIntensityError(ref, ref, 4).max, 0.0);
+  // Masked to the left half (columns 0..7): the band there is columns 2..7.
+  std::vector<uint8_t> left(size_t(w) * h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < 8; ++x) left[size_t(y) * w + x] = 1;
+  EXPECT_EQ(EdgeIntensityError(test, ref, 4, &left).bandPixels, size_t(6 * h));
 }
 
 TEST(EdgeField, SparseLimitIsTheNearestDissimilarPixelInTheDisk) {

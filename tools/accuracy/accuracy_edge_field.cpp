@@ -55,6 +55,18 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   const std::vector<float> sparseLimit = BruteForceSparseLimit(
       gbuffer, widthPixels, settings.depthThreshold, settings.normalThreshold, settings.materialId);
 
+  // The field is computed, and read, only for materials that use it (the passes are clipped to
+  // those prims' screen rectangle): errors are taken over their pixels.
+  std::vector<uint8_t> edgeMaterialPixels(aovs.id.size(), 0);
+  for (size_t i = 0; i < aovs.id.size(); ++i) {
+    const int prim = int(aovs.id[i]) - 1;
+    if (prim < 0 || prim >= int(aovs.primPaths.size())) continue;
+    const auto mesh = scene->index().meshes().find(aovs.primPaths[prim]);
+    if (mesh == scene->index().meshes().end()) continue;
+    for (const MaterialRange& range : mesh->second->drawData().ranges)
+      if (scene->index().MaterialFor(range.materialPath).usesEdgeField()) edgeMaterialPixels[i] = 1;
+  }
+
   table->id = "edge_field";
   table->title = "Edge field method (sparse M samples vs exact)";
   table->stage = options.edgeStage;
@@ -68,8 +80,10 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   table->errorColumn = "E_mean_abs";
   table->notes = {
       "samples 0 = the exact separable distance transform",
+      "errors are taken over the pixels of prims whose material uses the edge field (the only "
+      "pixels that read it; the passes are clipped to them)",
       "E_mean_abs: mean |E - E_ref| over the band (pixels where either E > 0); E_max_abs: the "
-      "largest anywhere; d_bias_px: mean d_E - d_ref over the band (the sparse method measures "
+      "largest there; d_bias_px: mean d_E - d_ref over the band (the sparse method measures "
       "the distance to the nearest dissimilar sample across the boundary, the exact one to the "
       "nearest seed, which is on this pixel's own side: about 1 px apart)",
       "edge_ms: median of FrameStats 'edgeField'; ms_frame: the whole Render call",
@@ -81,8 +95,9 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
       "seeds need a dissimilar 4-neighbour"};
   table->defaultRow = 0;  // RenderRequest and `render --edge-method` default to exact
   auto add = [&](int samples, const std::vector<float>& d) {
-    const FieldError e = EdgeIntensityError(d, reference, widthPixels);
-    const FieldError own = EdgeIntensityError(d, samples ? sparseLimit : reference, widthPixels);
+    const FieldError e = EdgeIntensityError(d, reference, widthPixels, &edgeMaterialPixels);
+    const FieldError own =
+        EdgeIntensityError(d, samples ? sparseLimit : reference, widthPixels, &edgeMaterialPixels);
     table->settings.push_back(samples ? "sparse M=" + std::to_string(samples) : "exact");
     table->values.push_back({double(samples), e.meanBand, e.max, e.meanDistanceBias,
                              double(e.bandPixels), edgeMs, ms, double(widthPixels), own.meanBand,

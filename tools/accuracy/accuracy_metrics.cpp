@@ -252,10 +252,12 @@ std::vector<float> BruteForceSparseLimit(const EdgeGBuffer& g, float widthPixels
 }
 
 FieldError EdgeIntensityError(const std::vector<float>& testDistance,
-                              const std::vector<float>& refDistance, float widthPixels) {
+                              const std::vector<float>& refDistance, float widthPixels,
+                              const std::vector<uint8_t>* mask) {
   FieldError e;
   double sum = 0, bias = 0;
   for (size_t i = 0; i < std::min(testDistance.size(), refDistance.size()); ++i) {
+    if (mask && (i >= mask->size() || !(*mask)[i])) continue;
     const float a = sl::hdsEdgeIntensity(testDistance[i], widthPixels);
     const float b = sl::hdsEdgeIntensity(refDistance[i], widthPixels);
     if (a <= 0 && b <= 0) continue;

@@ -91,8 +91,10 @@ struct FieldError {
   double meanDistanceBias = 0;  // mean test - ref distance over the band (pixels)
   size_t bandPixels = 0;
 };
+// `mask` (optional, one byte per pixel) limits the comparison to pixels where it is non-zero.
 FieldError EdgeIntensityError(const std::vector<float>& testDistance,
-                              const std::vector<float>& refDistance, float widthPixels);
+                              const std::vector<float>& refDistance, float widthPixels,
+                              const std::vector<uint8_t>* mask = nullptr);
 
 // Vertices whose tone side differs between two offset sets over one brightness term (L.N or
 // H.N): lit where brightness + offset >= threshold (Eq. 4.1), as the boundary brush decides.

@@ -7,18 +7,14 @@
 #include "shading/reference_shader.h"
 #include "shading/toon_material.h"
 #include "tests/delegate/render_fixture.h"
+#include "tests/shading/test_util.h"
 
 namespace hds {
 namespace {
 
+// A point light with a cone and auto-oriented straight lighting: every feature bit set.
 sl::ShadingLight SpotStraightLight() {
-  sl::ShadingLight l{};
-  l.type = sl::HDS_LIGHT_SPHERE;
-  l.position = glm::vec3(0.3f, 0.2f, 2.0f);
-  l.du = glm::vec3(1, 0, 0);
-  l.dv = glm::vec3(0, 1, 0);
-  l.dw = glm::vec3(0, 0, 1);
-  l.radiance = glm::vec3(1.0f);
+  sl::ShadingLight l = test::PointLight(glm::vec3(0.3f, 0.2f, 2.0f));
   l.hasCone = true;
   l.coneAngle = 0.4f;
   l.coneSoftness = 0.2f;

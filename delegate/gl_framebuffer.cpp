@@ -252,13 +252,12 @@ size_t GlFramebuffer::ReadSize(int attachment, GLenum format, GLenum type,
     return Fail(error, "format " + GlEnumName(format) + " does not match the attachment"), 0;
   const int pixelBytes = ComponentCount(format) * ComponentBytes(type);
   if (pixelBytes == 0)
-    return Fail(error, "unsupported format/type " + GlEnumName(format) + "/" + GlEnumName(type)),
-           0;
+    return Fail(error, "unsupported format/type " + GlEnumName(format) + "/" + GlEnumName(type)), 0;
   return size_t(width_) * height_ * pixelBytes;
 }
 
-bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* data,
-                             size_t bytes, std::string* error) const {
+bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* data, size_t bytes,
+                             std::string* error) const {
   const bool depth = attachment == kDepthAttachment;
   GLint previousRead = 0, previousPackBuffer = 0, previousAlignment = 4;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);

@@ -70,8 +70,8 @@ float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
 std::vector<std::string> MaterialPrim::VariantDefines(
     const std::vector<sl::ShadingLight>& lights) const {
   std::vector<std::string> defines = LightVariantDefines(lights);
-  for (std::string& d : IsLitSphere() ? LitSphereVariantDefines(litSphereParams_)
-                                      : ToonVariantDefines(toonParams_))
+  for (std::string& d :
+       IsLitSphere() ? LitSphereVariantDefines(litSphereParams_) : ToonVariantDefines(toonParams_))
     defines.push_back(std::move(d));
   return defines;
 }

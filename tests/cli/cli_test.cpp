@@ -280,9 +280,8 @@ TEST_F(Cli, FramesWithAovsAndStats) {
   ASSERT_EQ(stats["frames"].size(), 3u);
   for (int f = 0; f < 3; ++f) {
     const nlohmann::json& fr = stats["frames"][f];
-    for (const char* key :
-         {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes", "compiledPrograms",
-          "ms"})
+    for (const char* key : {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes",
+                            "compiledPrograms", "ms"})
       EXPECT_TRUE(fr.contains(key)) << key;
     EXPECT_EQ(fr["frame"].get<double>(), f + 1.0);
     EXPECT_FALSE(fr["passes"].empty());

@@ -87,8 +87,8 @@ bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, Kn
                     std::string* error);
 bool SweepKeyOffsetsStraight(RenderDelegate& delegate, const AccuracyOptions& options,
                              KnobTable* table, std::string* error);
-bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& options,
-                         KnobTable* table, std::string* error);
+bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
+                         std::string* error);
 bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                         std::string* error);
 bool SweepBrushConstraints(RenderDelegate& delegate, const AccuracyOptions& options,

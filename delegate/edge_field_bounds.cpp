@@ -45,20 +45,28 @@ PixelRect ProjectedRect(const glm::dvec3& lo, const glm::dvec3& hi,
   return r.ClampedTo(width, height);
 }
 
-PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
-                           const glm::dvec3& eye, int width, int height) {
-  PixelRect rect;
+std::map<std::string, PixelRect> MaterialRects(const RenderIndex& index,
+                                               const glm::dmat4& clipFromEyeRelative,
+                                               const glm::dvec3& eye, int width, int height) {
+  std::map<std::string, PixelRect> rects;
   const glm::dmat4 clipFromWorld = clipFromEyeRelative * glm::translate(glm::dmat4(1.0), -eye);
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
-    bool edge = false;
+    const PixelRect rect =
+        ProjectedRect(glm::dvec3(mesh->boundsMin()), glm::dvec3(mesh->boundsMax()),
+                      clipFromWorld * mesh->worldTransform(), width, height);
     for (const MaterialRange& range : mesh->drawData().ranges)
-      edge = edge || index.MaterialFor(range.materialPath).usesEdgeField();
-    if (!edge) continue;
-    rect = PixelRect::Union(
-        rect, ProjectedRect(glm::dvec3(mesh->boundsMin()), glm::dvec3(mesh->boundsMax()),
-                            clipFromWorld * mesh->worldTransform(), width, height));
+      rects[range.materialPath] = PixelRect::Union(rects[range.materialPath], rect);
   }
+  return rects;
+}
+
+PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
+                           const glm::dvec3& eye, int width, int height) {
+  PixelRect rect;
+  for (const auto& [path, materialRect] :
+       MaterialRects(index, clipFromEyeRelative, eye, width, height))
+    if (index.MaterialFor(path).usesEdgeField()) rect = PixelRect::Union(rect, materialRect);
   return rect;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
-// Where the edge field is needed: only materials that use it read d_E, so the field passes run
-// inside the screen rectangle those materials' meshes can cover (grown by the field's reach)
-// instead of over the whole frame.
+// Screen rectangles of what materials can cover. Only materials that use the edge field read
+// d_E, so the field passes run inside those materials' rectangle (grown by the field's reach)
+// instead of over the whole frame; the relight pass runs each material inside its own.
 
 #include <glm/glm.hpp>
+#include <map>
+#include <string>
 
 namespace hds {
 
@@ -30,8 +32,14 @@ struct PixelRect {
 PixelRect ProjectedRect(const glm::dvec3& lo, const glm::dvec3& hi,
                         const glm::dmat4& clipFromObject, int width, int height);
 
-// The union of ProjectedRect over the visible meshes with a material that uses the edge field.
-// `clipFromEyeRelative`: the frame's view-projection of eye-relative world positions.
+// The screen rectangle each material's visible meshes can cover (ProjectedRect of their bounds,
+// united), by material path. `clipFromEyeRelative`: the frame's view-projection of eye-relative
+// world positions.
+std::map<std::string, PixelRect> MaterialRects(const RenderIndex& index,
+                                               const glm::dmat4& clipFromEyeRelative,
+                                               const glm::dvec3& eye, int width, int height);
+
+// The union of MaterialRects over the materials that use the edge field.
 PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
                            const glm::dvec3& eye, int width, int height);
 

@@ -119,6 +119,7 @@ GlFramebuffer& GlFramebuffer::operator=(GlFramebuffer&& other) noexcept {
     formats_ = std::move(other.formats_);
     width_ = std::exchange(other.width_, 0);
     height_ = std::exchange(other.height_, 0);
+    stencil_ = std::exchange(other.stencil_, false);
     other.colors_.clear();
     other.formats_.clear();
   }
@@ -130,13 +131,14 @@ void GlFramebuffer::Release() {
   if (depth_) glDeleteTextures(1, &depth_);
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
   fbo_ = depth_ = 0;
+  stencil_ = false;
   colors_.clear();
   formats_.clear();
   width_ = height_ = 0;
 }
 
 bool GlFramebuffer::Create(int width, int height, const std::vector<GLenum>& colorFormats,
-                           bool withDepth, std::string* error) {
+                           bool withDepth, std::string* error, bool withStencil) {
   Release();
   auto fail = [&](const std::string& message) {
     if (error)
@@ -186,8 +188,10 @@ bool GlFramebuffer::Create(int width, int height, const std::vector<GLenum>& col
     drawBuffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
   }
   if (withDepth) {
-    if (!makeTexture(GL_DEPTH_COMPONENT32F, "depth", &depth_)) return fail(textureError);
-    glNamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+    stencil_ = withStencil;
+    if (!makeTexture(DepthFormat(), "depth", &depth_)) return fail(textureError);
+    glNamedFramebufferTexture(fbo_, stencil_ ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                              depth_, 0);
   }
   if (drawBuffers.empty()) {
     glNamedFramebufferDrawBuffer(fbo_, GL_NONE);
@@ -202,7 +206,7 @@ bool GlFramebuffer::Create(int width, int height, const std::vector<GLenum>& col
       formats += (i ? ", " : "") + std::string("color ") + std::to_string(i) + " " +
                  GlEnumName(colorFormats[i]);
     if (withDepth)
-      formats += std::string(formats.empty() ? "" : ", ") + "depth GL_DEPTH_COMPONENT32F";
+      formats += std::string(formats.empty() ? "" : ", ") + "depth " + GlEnumName(DepthFormat());
     return fail("incomplete (" + GlEnumName(status) + ") with attachments: " + formats);
   }
   return true;
@@ -211,6 +215,13 @@ bool GlFramebuffer::Create(int width, int height, const std::vector<GLenum>& col
 void GlFramebuffer::Bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
+}
+
+void GlFramebuffer::DrawOnlyFirst(int count) const {
+  std::vector<GLenum> buffers;
+  for (int i = 0; i < std::min(count, ColorCount()); ++i)
+    buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
+  glNamedFramebufferDrawBuffers(fbo_, GLsizei(buffers.size()), buffers.data());
 }
 
 void GlFramebuffer::ClearColor(int index, const glm::vec4& value) const {
@@ -223,6 +234,14 @@ void GlFramebuffer::ClearColorUint(int index, const glm::uvec4& value) const {
 
 void GlFramebuffer::ClearColorInt(int index, const glm::ivec4& value) const {
   glClearNamedFramebufferiv(fbo_, GL_COLOR, index, glm::value_ptr(value));
+}
+
+void GlFramebuffer::ClearStencil(int value) const {
+  GLint mask = 0xFF;
+  glGetIntegerv(GL_STENCIL_WRITEMASK, &mask);
+  glStencilMask(0xFF);
+  glClearNamedFramebufferiv(fbo_, GL_STENCIL, 0, &value);
+  glStencilMask(GLuint(mask));
 }
 
 void GlFramebuffer::ClearDepth(float depth) const {

@@ -1,7 +1,7 @@
 #pragma once
 // An offscreen framebuffer: N color textures of chosen internal formats plus an optional
-// DEPTH_COMPONENT32F texture. A surfaceless EGL context has no default framebuffer, so every
-// pass draws into one of these.
+// DEPTH_COMPONENT32F (or DEPTH32F_STENCIL8) texture. A surfaceless EGL context has no default
+// framebuffer, so every pass draws into one of these.
 
 #include <epoxy/gl.h>
 
@@ -29,8 +29,9 @@ class GlFramebuffer {
   // GL_R32UI, GL_R32I, ...). Textures use NEAREST filtering and clamp-to-edge so later passes
   // can sample them texel-exactly. Replaces what this object held. On failure (bad size, too
   // many attachments, incomplete framebuffer) returns false, holds nothing and fills `error`.
+  // `withStencil` makes the depth texture DEPTH32F_STENCIL8.
   bool Create(int width, int height, const std::vector<GLenum>& colorFormats, bool withDepth,
-              std::string* error);
+              std::string* error, bool withStencil = false);
 
   bool IsValid() const { return fbo_ != 0; }
   int Width() const { return width_; }
@@ -40,9 +41,14 @@ class GlFramebuffer {
   GLuint ColorTexture(int index) const { return colors_.at(index); }
   GLenum ColorFormat(int index) const { return formats_.at(index); }
   GLuint DepthTexture() const { return depth_; }
+  bool HasStencil() const { return stencil_; }
 
-  // Binds as GL_FRAMEBUFFER with every color attachment drawn and sets the viewport.
+  // Binds as GL_FRAMEBUFFER and sets the viewport. Every color attachment is drawn unless
+  // DrawOnlyFirst limited them.
   void Bind() const;
+  // Draws into color attachments [0, count) only (all: ColorCount()); the others keep their
+  // contents and may be sampled meanwhile.
+  void DrawOnlyFirst(int count) const;
 
   // Clears one color attachment; use the overload that matches the format's kind
   // (float/normalized, unsigned integer, signed integer).
@@ -50,6 +56,7 @@ class GlFramebuffer {
   void ClearColorUint(int index, const glm::uvec4& value) const;
   void ClearColorInt(int index, const glm::ivec4& value) const;
   void ClearDepth(float depth = 1.0f) const;
+  void ClearStencil(int value) const;
 
   // Reads an attachment (or kDepthAttachment) as `format`/`type` (e.g. GL_RGBA/GL_FLOAT,
   // GL_RED_INTEGER/GL_UNSIGNED_INT, GL_DEPTH_COMPONENT/GL_FLOAT) into `out`, tightly packed,
@@ -73,10 +80,12 @@ class GlFramebuffer {
   bool ReadInto(int attachment, GLenum format, GLenum type, void* data, size_t bytes,
                 std::string* error) const;
   static bool Fail(std::string* error, const std::string& message);
+  GLenum DepthFormat() const { return stencil_ ? GL_DEPTH32F_STENCIL8 : GL_DEPTH_COMPONENT32F; }
   void Release();
 
   GLuint fbo_ = 0;
   GLuint depth_ = 0;
+  bool stencil_ = false;
   std::vector<GLuint> colors_;
   std::vector<GLenum> formats_;
   int width_ = 0;

@@ -6,10 +6,16 @@ ImagePass::ImagePass() { glCreateVertexArrays(1, &emptyVao_); }
 
 ImagePass::~ImagePass() { glDeleteVertexArrays(1, &emptyVao_); }
 
-void ImagePass::Run(const GlProgram& program, const GlFramebuffer& target) const {
+void ImagePass::Run(const GlProgram& program, const GlFramebuffer& target, Output output) const {
   target.Bind();
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
+  if (output == Output::Add) {
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+  } else {
+    glDisable(GL_BLEND);
+  }
   glDisable(GL_CULL_FACE);
   program.Use();
   glBindVertexArray(emptyVao_);

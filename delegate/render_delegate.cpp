@@ -22,23 +22,25 @@ double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// Color target formats of the shading pass: color, then the AOVs when asked for.
-std::vector<GLenum> ShadeFormats(const RenderRequest& r, bool aovs) {
+// Color target formats of the shading pass: color, then the AOVs when asked for, then the
+// surface capture when kept (pass_toon.frag.glsl's locations).
+std::vector<GLenum> ShadeFormats(const RenderRequest& r, bool aovs, bool capture = false) {
   std::vector<GLenum> formats = {r.precision == ColorPrecision::Float16 ? GLenum(GL_RGBA16F)
                                                                         : GLenum(GL_RGBA32F)};
   if (aovs) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_R32F});
+  if (capture) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32F});
   return formats;
 }
 
 bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& formats, bool depth,
-                  std::string* error) {
+                  std::string* error, bool stencil = false) {
   if (fb.IsValid() && fb.Width() == w && fb.Height() == h &&
       fb.ColorCount() == int(formats.size())) {
     bool same = true;
     for (size_t i = 0; i < formats.size(); ++i) same = same && fb.ColorFormat(int(i)) == formats[i];
-    if (same && (fb.DepthTexture() != 0) == depth) return true;
+    if (same && (fb.DepthTexture() != 0) == depth && fb.HasStencil() == stencil) return true;
   }
-  return fb.Create(w, h, formats, depth, error);
+  return fb.Create(w, h, formats, depth, error, stencil);
 }
 
 // Back faces of single-sided prims are culled (USD's doubleSided = false); a mirroring
@@ -67,6 +69,9 @@ struct RenderDelegate::FrameSetup {
   std::vector<sl::ShadingLight> lights;
   bool edgeField = false;
   bool aovs = false;
+  bool capture = false;  // the shading pass keeps the surface capture
+  int captureFirst = 0;  // its first color attachment
+  SurfaceCaptureKey captureKey;
   EdgeFieldSettings edgeSettings;
   std::map<std::string, float> materialIds;  // g-buffer ids, background -1
 };
@@ -94,7 +99,8 @@ RenderDelegate::~RenderDelegate() {
   shaders_.reset();
 }
 
-void RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
+bool RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
+  bool any = false;
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid()) continue;
     uint32_t changed = mesh->changedAttributes();
@@ -103,8 +109,10 @@ void RenderDelegate::UploadMeshes(const RenderIndex& index, FrameStats& stats) {
       changed = ~0u;
     }
     if (changed) stats.uploadedBytes += mesh->gpu()->Update(mesh->drawData(), changed);
+    any = any || changed;
     mesh->ClearChanged();
   }
+  return any;
 }
 
 const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRole role,
@@ -208,6 +216,10 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   }
   const bool edge = frame.edgeField && material.usesEdgeField();
   if (edge) defines.push_back("HDS_EDGE_FIELD");
+  if (frame.capture) {
+    defines.push_back("HDS_SURFACE_CAPTURE");
+    defines.push_back("HDS_CAPTURE_LOCATION " + std::to_string(frame.captureFirst));
+  }
   for (std::string& d : material.VariantDefines(frame.lights)) defines.push_back(std::move(d));
   const GlProgram* program =
       shaders_->Get("pass_mesh.vert.glsl", material.fragmentShader(), defines, error);
@@ -231,13 +243,24 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
 bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
-                    ShadeFormats(*frame.request, frame.aovs), true, error))
+                    ShadeFormats(*frame.request, frame.aovs, frame.capture), true, error,
+                    frame.capture))
     return false;
   shadeTarget_.Bind();
-  for (int i = 0; i < shadeTarget_.ColorCount(); ++i) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
+  shadeTarget_.DrawOnlyFirst(shadeTarget_.ColorCount());  // a relight frame drew color only
+  // The capture is read only where the stencil holds a material slot: it needs no clear.
+  for (int i = 0; i < (frame.capture ? frame.captureFirst : shadeTarget_.ColorCount()); ++i)
+    shadeTarget_.ClearColor(i, glm::vec4(0.0f));
   shadeTarget_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  if (frame.capture) {
+    // Each pixel's stencil: the slot of the material of its nearest surface (0: background).
+    shadeTarget_.ClearStencil(0);
+    glEnable(GL_STENCIL_TEST);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glStencilMask(0xFF);
+  }
   const glm::vec3 viewForward = -glm::vec3(glm::inverse(frame.viewRotation)[2]);
 
   int primIndex = 0;
@@ -262,10 +285,68 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
       program->SetUniform("uModel", glm::mat4(model));
       program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
       program->SetUniform("uPrimId", float(primIndex));
+      if (frame.capture)
+        glStencilFunc(GL_ALWAYS, GLint(frame.materialIds.at(range.materialPath)), 0xFF);
       mesh->gpu()->Draw(range.firstIndex, range.indexCount);
     }
   }
+  glDisable(GL_STENCIL_TEST);
   return true;
+}
+
+const GlProgram* RenderDelegate::RelightProgram(const MaterialPrim& material,
+                                                const FrameSetup& frame, std::string* error) {
+  std::vector<std::string> defines = material.VariantDefines(frame.lights);
+  if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
+  // Untinted materials kept a tint of 1: not read back.
+  if (material.useDisplayColor() || !material.diffuseTexture().empty())
+    defines.push_back("HDS_CAPTURED_TINT");
+  return shaders_->Get("pass_fullscreen.vert.glsl", "pass_toon_relight.frag.glsl", defines, error);
+}
+
+bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
+                             std::string* error) {
+  shadeTarget_.Bind();
+  // Color only; the AOVs and the capture stay as drawn. The background stays as cleared by the
+  // frame that kept the capture: only kept pixels were written since.
+  shadeTarget_.DrawOnlyFirst(1);
+  const glm::vec3 viewForward = -glm::vec3(glm::inverse(frame.viewRotation)[2]);
+  const std::map<std::string, PixelRect> rects =
+      MaterialRects(index, glm::dmat4(frame.viewProjection), frame.eye, frame.internalWidth,
+                    frame.internalHeight);
+  const char* inputs[kCaptureTargetCount] = {"uCapturePosition", "uCaptureNormal", "uCaptureTint",
+                                             "uCaptureDetail"};
+  // Each material shades the pixels whose stencil is its slot, inside its meshes' rectangle:
+  // llvmpipe tests the stencil before shading and skips blocks where no pixel passes.
+  glEnable(GL_STENCIL_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glEnable(GL_SCISSOR_TEST);
+  bool ok = true;
+  for (const auto& [path, slot] : frame.materialIds) {
+    auto rect = rects.find(path);
+    if (rect == rects.end() || rect->second.Empty()) continue;
+    const MaterialPrim& material = index.MaterialFor(path);
+    const GlProgram* program = RelightProgram(material, frame, error);
+    if (!program) {
+      ok = false;
+      break;
+    }
+    program->Use();
+    material.SetUniforms(*program, frame.lights);
+    for (int i = 0; i < kCaptureTargetCount; ++i)
+      ImagePass::BindTexture(*program, inputs[i], i,
+                             shadeTarget_.ColorTexture(frame.captureFirst + i));
+    program->SetUniform("uView", frame.viewRotation);
+    program->SetUniform("uEye", glm::vec3(0.0f));
+    program->SetUniform("uViewForward", viewForward);
+    program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+    glStencilFunc(GL_EQUAL, GLint(slot), 0xFF);
+    glScissor(rect->second.x0, rect->second.y0, rect->second.Width(), rect->second.Height());
+    image_->Run(*program, shadeTarget_);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  return ok;
 }
 
 bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
@@ -349,7 +430,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   }
   const size_t programsBefore = shaders_->size();
   auto start = Clock::now();
-  UploadMeshes(index, stats);
+  const bool meshesChanged = UploadMeshes(index, stats);
   stats.AddTime("upload", FinishAndMeasure(start));
 
   const double aspect = double(frame.width) / double(frame.height) / settings.pixelAspectRatio;
@@ -387,12 +468,34 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   }
   frame.edgeField = widestEdge > 0.0f && !request.bareLambert;
 
+  // Relight when only lights changed since the capture was kept; keep one when the stage
+  // varies nothing but its lights, so that its later frames can be relit.
+  frame.captureFirst = frame.aovs ? 4 : 1;
+  frame.captureKey = {frame.internalWidth,       frame.internalHeight,  frame.aovs,
+                      request.precision,         request.edgeMethod,    request.edgeSamples,
+                      frame.viewProjection,      frame.viewRotation,    frame.eye,
+                      frame.camera.orthographic, index.surfaceVersion()};
+  bool allToon = !frame.materialIds.empty();
+  for (const auto& [path, id] : frame.materialIds)
+    allToon = allToon && !index.MaterialFor(path).IsLitSphere();
+  const bool relightable =
+      request.relight && !request.bareLambert && !request.edgeFieldReference && allToon;
+  const bool relight = relightable && !meshesChanged && capture_ && *capture_ == frame.captureKey;
+  frame.capture = !relight && relightable && index.OnlyLightsVaryOverTime() &&
+                  frame.materialIds.size() <= kMaxCaptureSlots;
+  if (!relight) capture_.reset();  // drawing replaces what was kept
+
   std::string error;
   auto fail = [&](const std::string& what) {
     diag.Error({}, what + ": " + error);
     return false;
   };
-  if (frame.edgeField) {
+  if (relight) {
+    start = Clock::now();
+    if (!Relight(index, frame, &error)) return fail("relight pass");
+    stats.passes.push_back("relight");
+    stats.AddTime("relight", FinishAndMeasure(start));
+  } else if (frame.edgeField) {
     start = Clock::now();
     if (!DrawGeometryBuffer(index, frame, &error)) return fail("g-buffer pass");
     stats.passes.push_back("gbuffer");
@@ -415,10 +518,18 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     stats.AddTime("edgeField", FinishAndMeasure(start));
   }
 
-  start = Clock::now();
-  if (!DrawShading(index, frame, diag, stats, &error)) return fail("shading pass");
-  stats.passes.push_back(request.bareLambert ? "lambert" : "shade");
-  stats.AddTime(request.bareLambert ? "lambert" : "shade", FinishAndMeasure(start));
+  if (!relight) {
+    start = Clock::now();
+    if (!DrawShading(index, frame, diag, stats, &error)) return fail("shading pass");
+    stats.passes.push_back(request.bareLambert ? "lambert" : "shade");
+    stats.AddTime(request.bareLambert ? "lambert" : "shade", FinishAndMeasure(start));
+    if (frame.capture) {
+      capture_ = frame.captureKey;
+      // The relight programs of these lights, now: the later frames are expected to need them.
+      for (const auto& [path, slot] : frame.materialIds)
+        if (!RelightProgram(index.MaterialFor(path), frame, &error)) return fail("relight pass");
+    }
+  }
 
   if (frame.factor > 1) {
     start = Clock::now();

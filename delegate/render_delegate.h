@@ -2,10 +2,12 @@
 // The render delegate: owns the headless GL context and every GPU resource, and renders a
 // synced render index as one frame. The pass list is built per frame from what the prims
 // need: a g-buffer and the edge field only when a drawn material uses edge enhancement, a
-// resolve only when supersampling, extra targets only for requested AOVs.
+// resolve only when supersampling, extra targets only for requested AOVs, and for a frame in
+// which only lights changed just the relight pass (delegate/surface_capture.h).
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "delegate/edge_field_pass.h"
@@ -19,6 +21,7 @@
 #include "delegate/render_request.h"
 #include "delegate/render_stats.h"
 #include "delegate/shader_cache.h"
+#include "delegate/surface_capture.h"
 
 namespace hds {
 
@@ -40,7 +43,8 @@ class RenderDelegate {
   RenderDelegate() = default;
   struct FrameSetup;
 
-  void UploadMeshes(const RenderIndex& index, FrameStats& stats);
+  // True when any mesh's GPU buffers changed.
+  bool UploadMeshes(const RenderIndex& index, FrameStats& stats);
   // The GPU copy of a texture, sampled as the CPU reference does (shading/reference_shader.h):
   // `filter` and `repeat` (else clamp to edge) are part of the cache key.
   const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
@@ -54,6 +58,10 @@ class RenderDelegate {
                                 std::string* error);
   bool DrawShading(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
                    FrameStats& stats, std::string* error);
+  // The light-only frame: re-shades the kept surface capture (delegate/surface_capture.h).
+  const GlProgram* RelightProgram(const MaterialPrim& material, const FrameSetup& frame,
+                                  std::string* error);
+  bool Relight(const RenderIndex& index, const FrameSetup& frame, std::string* error);
   bool Resolve(const FrameSetup& frame, std::string* error);
   bool ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error);
 
@@ -63,8 +71,10 @@ class RenderDelegate {
   std::unique_ptr<EdgeFieldPass> edgeField_;
   std::map<std::string, std::unique_ptr<GpuTexture>> textures_;  // by role + path
   GlFramebuffer geometryBuffer_;  // RGBA32F view normal + depth, R32F material id, depth
-  GlFramebuffer shadeTarget_;     // color (+ normal, position, id AOVs), depth
-  GlFramebuffer resolveTarget_;   // the same channels at the output resolution
+  GlFramebuffer shadeTarget_;     // color (+ normal, position, id AOVs, + surface capture), depth
+  // The key of the surface capture shadeTarget_ holds; nullopt when it holds none.
+  std::optional<SurfaceCaptureKey> capture_;
+  GlFramebuffer resolveTarget_;  // the same channels at the output resolution
 };
 
 }  // namespace hds

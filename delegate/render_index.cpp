@@ -1,17 +1,31 @@
 #include "delegate/render_index.h"
 
+#include <atomic>
 #include <chrono>
 
 #include "schemas/light.h"
 
 namespace hds {
 
+namespace {
+// Versions are unique over every index of the process, so a renderer shared by several indexes
+// never mistakes one index's capture for another's.
+uint64_t NewSurfaceVersion() {
+  static std::atomic<uint64_t> last{0};
+  return ++last;
+}
+}  // namespace
+
 RenderIndex::RenderIndex(SceneDelegate& delegate)
-    : delegate_(delegate), fallbackMaterial_(std::make_unique<MaterialPrim>("")) {}
+    : delegate_(delegate),
+      fallbackMaterial_(std::make_unique<MaterialPrim>("")),
+      surfaceVersion_(NewSurfaceVersion()) {}
 
 void RenderIndex::Populate() {
   for (const PrimEntry& entry : delegate_.Populate()) {
-    tracker_.Track(entry.path, delegate_.TimeVaryingBits(entry.path));
+    const DirtyBits timeVarying = delegate_.TimeVaryingBits(entry.path);
+    tracker_.Track(entry.path, timeVarying);
+    if (entry.kind != PrimKind::Light && timeVarying != Dirty::Clean) onlyLightsVary_ = false;
     switch (entry.kind) {
       case PrimKind::Mesh:
         meshes_[entry.path] = std::make_unique<MeshPrim>(entry.path);
@@ -33,6 +47,7 @@ void RenderIndex::Populate() {
       for (const auto& [name, attr] : p->attributes())
         if (attr.IsTimeVarying()) settingsTimeVarying_ = true;
   }
+  if (settingsTimeVarying_) onlyLightsVary_ = false;
 }
 
 void RenderIndex::SetTime(double time) {
@@ -47,18 +62,21 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   if (!settingsSynced_) {
     settings_ = delegate_.GetRenderSettings();
     settingsSynced_ = true;
+    surfaceVersion_ = NewSurfaceVersion();
   }
   for (auto& [path, material] : materials_) {
     DirtyBits bits = tracker_.GetDirty(path);
     if (bits) {
       material->Sync(delegate_, &bits);
       tracker_.Clean(path, Dirty::AllDirty);
+      surfaceVersion_ = NewSurfaceVersion();
     }
   }
   for (auto& [path, camera] : cameras_) {
     if (tracker_.GetDirty(path)) {
       camera = delegate_.GetCamera(path);
       tracker_.Clean(path, Dirty::AllDirty);
+      surfaceVersion_ = NewSurfaceVersion();
     }
   }
   for (auto& [path, light] : lights_) {
@@ -70,8 +88,11 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   const int level = levelOverride >= 0 ? levelOverride
                     : settings_        ? settings_->subdivisionLevel
                                        : RenderSettingsData{}.subdivisionLevel;
+  if (level != syncedLevel_) surfaceVersion_ = NewSurfaceVersion();
+  syncedLevel_ = level;
   for (auto& [path, mesh] : meshes_) {
     DirtyBits bits = tracker_.GetDirty(path);
+    if (bits) surfaceVersion_ = NewSurfaceVersion();
     // A changed level is a topology change, whatever the tracker says.
     mesh->Sync(delegate_, level, &bits, stats, limitTessellation_);
     tracker_.Clean(path, Dirty::AllDirty);
@@ -79,6 +100,11 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   stats.AddTime(
       "sync",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+}
+
+void RenderIndex::SetLimitTessellation(int rate) {
+  limitTessellation_ = rate;
+  surfaceVersion_ = NewSurfaceVersion();
 }
 
 const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {

@@ -32,9 +32,15 @@ class RenderIndex {
   void Sync(int levelOverride, FrameStats& stats);
   // N > 0: meshes drawn by patch/limit evaluation at tessellation rate N instead of uniform
   // levels (RefinerInput::limitTessellation; `bench accuracy`). 0, the default: uniform.
-  void SetLimitTessellation(int rate) { limitTessellation_ = rate; }
+  void SetLimitTessellation(int rate);
 
   ChangeTracker& changeTracker() { return tracker_; }
+  // Changes with every sync of anything but lights (meshes, cameras, materials, render settings,
+  // subdivision level): an equal version means only lights changed in between.
+  uint64_t surfaceVersion() const { return surfaceVersion_; }
+  // No mesh, camera, material or render setting varies over time: the frames of the sequence
+  // differ only in their lights.
+  bool OnlyLightsVaryOverTime() const { return onlyLightsVary_; }
   // Meshes are handed out mutable to the render delegate, which fills their GPU buffers.
   const std::map<std::string, std::unique_ptr<MeshPrim>>& meshes() const { return meshes_; }
   const std::map<std::string, CameraData>& cameras() const { return cameras_; }
@@ -58,6 +64,9 @@ class RenderIndex {
   bool settingsTimeVarying_ = false;
   bool settingsSynced_ = false;
   int limitTessellation_ = 0;
+  uint64_t surfaceVersion_ = 0;
+  int syncedLevel_ = -1;
+  bool onlyLightsVary_ = true;
 };
 
 }  // namespace hds

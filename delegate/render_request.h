@@ -29,6 +29,11 @@ struct RenderRequest {
   // The edge field by its plain passes over the whole frame: no clipping to the materials that
   // read it, no skipping of tiles no seed is near (checks that the shortcuts change nothing).
   bool edgeFieldReference = false;
+  // Light-only frames re-shade the surface kept from the last drawn frame (the relight pass,
+  // delegate/surface_capture.h) when the stage varies only its lights over time. False: every
+  // frame draws the meshes (`hdstylized render --no-relight`; the reference the relit frames
+  // must match).
+  bool relight = true;
 };
 
 // AOVs of one frame, rows top-down, linear color.

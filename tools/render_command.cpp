@@ -39,6 +39,8 @@ const char* kRenderUsage =
     "  --edge-method M       exact (default) or sparse (the thesis's M samples)\n"
     "  --edge-samples M      samples of the sparse edge method (default: stylized:edge:samples)\n"
     "  --precision P         float (default) or half color targets\n"
+    "  --no-relight          draw every frame, also frames in which only lights changed\n"
+    "                        (default: those re-shade the surface kept from the last frame)\n"
     "  --stats FILE          per-frame JSON: passes, refined/evaluated meshes, bytes, ms\n"
     "  --egl-info            print the EGL platform and GL renderer chosen, then exit\n";
 
@@ -82,6 +84,8 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o) {
       for (const std::string& aov : o->aovs)
         if (aov != "color" && aov != "depth" && aov != "normal" && aov != "id" && aov != "position")
           return args.Fail("unknown AOV '" + aov + "' (color, depth, normal, id, position)");
+    } else if (a == "--no-relight") {
+      o->request.relight = false;
     } else if (a == "--supersample") {
       if (!args.IntValue(&o->request.supersample, 1, 16)) return false;
     } else if (a == "--subdiv") {

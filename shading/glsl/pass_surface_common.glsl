@@ -3,7 +3,7 @@
 #ifndef HDS_PASS_SURFACE_COMMON_GLSL
 #define HDS_PASS_SURFACE_COMMON_GLSL
 
-#include "hds_math.glsl"
+#include "pass_view.glsl"
 
 in vec3 vPosition;
 in vec3 vNormal;
@@ -12,14 +12,7 @@ in float vDiffuseOffset;
 in float vSpecularOffset;
 in vec3 vDisplayColor;
 
-uniform vec3 uEye;           // camera position, world space
-uniform vec3 uViewForward;   // camera -Z axis, world space
-uniform int uOrthographic;
-uniform mat4 uView;
-
-vec3 surfaceViewVector() {
-  return uOrthographic != 0 ? -uViewForward : safeNormalize(uEye - vPosition, -uViewForward);
-}
+vec3 surfaceViewVector() { return surfaceViewVectorAt(vPosition); }
 
 vec3 surfaceNormal() {
   vec3 N = safeNormalize(vNormal, -uViewForward);

@@ -69,8 +69,8 @@ TEST(ChangeTracking, OnlyALightMovesSoTheMeshIsRefinedOnceAndNeverReEvaluated) {
       EXPECT_EQ(f.stats.uploadedBytes, 0u) << "frame " << frame;
       EXPECT_NE(f.result.color, previousColor) << "the moving light must re-shade frame " << frame;
     }
-    // No edge material: the shading pass alone.
-    EXPECT_EQ(f.stats.passes, std::vector<std::string>{"shade"});
+    // No edge material: the shading pass alone; later frames re-shade the surface it kept.
+    EXPECT_EQ(f.stats.passes, std::vector<std::string>{frame == 1 ? "shade" : "relight"});
     previousColor = f.result.color;
   }
 }

@@ -95,7 +95,7 @@ TEST(Stages, TheExpectedStagesExist) {
   for (const std::string& n : StageFiles()) names.insert(n);
   for (const char* expected :
        {"demo.usda", "sphere_terminator.usda", "edge_cube.usda", "straight_panel.usda",
-        "detail_band.usda", "litsphere_lookdev.usda", "offsets_demo.usda"})
+        "detail_band.usda", "litsphere_lookdev.usda", "offsets_demo.usda", "demo_lighting.usda"})
     EXPECT_TRUE(names.count(expected)) << expected;
 }
 
@@ -156,7 +156,7 @@ TEST(Stages, AnimatedStagesDeclareTheirFrameRange) {
   };
   for (Range r : {Range{"demo.usda", 1, 48}, Range{"sphere_terminator.usda", 1, 10},
                   Range{"straight_panel.usda", 1, 24}, Range{"offsets_demo.usda", 1, 21},
-                  Range{"litsphere_lookdev.usda", 1, 48}}) {
+                  Range{"litsphere_lookdev.usda", 1, 48}, Range{"demo_lighting.usda", 1, 48}}) {
     auto stage = OpenStage(r.name);
     if (!stage) continue;
     EXPECT_TRUE(stage->timeRange().authored) << r.name;
@@ -164,6 +164,26 @@ TEST(Stages, AnimatedStagesDeclareTheirFrameRange) {
     EXPECT_DOUBLE_EQ(stage->timeRange().endTimeCode, r.end) << r.name;
     EXPECT_DOUBLE_EQ(stage->timeRange().timeCodesPerSecond, 24.0) << r.name;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// demo_lighting.usda
+
+TEST(DemoLightingStage, HoldsTheDemoPoseWhileOnlyTheKeyLightMoves) {
+  auto lighting = OpenStage("demo_lighting.usda");
+  auto demo = OpenStage("demo.usda");
+  ASSERT_TRUE(lighting && demo);
+  const std::string geom = "/Demo/Creature/Geom";
+  const Prim& head = GetPrim(*lighting, geom + "/Head");
+  const auto pose = ReadPoints(head, 1.0);
+  EXPECT_LT(MaxAbsDifference(pose, ReadPoints(GetPrim(*demo, geom + "/Head"), 1.0)), 1e-4);
+  EXPECT_EQ(ReadPoints(head, 23.0), pose);  // held: the demo breathes here
+  EXPECT_GT(MaxAbsDifference(ReadPoints(GetPrim(*demo, geom + "/Head"), 23.0), pose), 1e-3);
+  std::vector<std::string> varying;
+  for (const Prim* prim : lighting->Traverse())
+    for (const auto& [name, attr] : prim->attributes())
+      if (attr.IsTimeVarying()) varying.push_back(prim->path() + "." + name);
+  EXPECT_EQ(varying, std::vector<std::string>{"/Demo/Lights/Key.xformOp:translate"});
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -278,6 +278,7 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
     spec.evaluate(*procedural, &truth.back(), &original.back());
   }
   RenderRequest request;
+  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = 1;
 

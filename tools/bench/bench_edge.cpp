@@ -65,6 +65,7 @@ void EdgeFrame(benchmark::State& state, int samples) {
   EdgeBenchScene& scene = EdgeBenchScene::Get();
   if (!scene.Ok(state)) return;
   RenderRequest request;
+  request.relight = false;  // every frame measured is drawn
   request.resolution = EdgeBenchResolution();
   request.edgeMethod = samples > 0 ? EdgeFieldMethod::Sparse : EdgeFieldMethod::Exact;
   request.edgeSamples = samples;

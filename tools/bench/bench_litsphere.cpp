@@ -123,6 +123,7 @@ struct Scene {
     FrameStats stats;
     RenderResult result;
     RenderRequest request;
+    request.relight = false;  // every frame measured is drawn
     request.resolution = BenchResolution();
     index->SetTime(1.0);
     index->Sync(-1, stats);

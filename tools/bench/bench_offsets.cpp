@@ -62,6 +62,7 @@ void OffsetsVsNone(benchmark::State& state) {
   OffsetScene with(source), without(blocked);
   if (!with.stage || !without.stage) return state.SkipWithError("cannot open offsets_demo");
   RenderRequest request;
+  request.relight = false;  // every frame measured is drawn
   request.resolution = glm::ivec2(1920, 1080);
   if (const char* env = std::getenv("HDS_BENCH_RES"))
     std::sscanf(env, "%dx%d", &request.resolution.x, &request.resolution.y);

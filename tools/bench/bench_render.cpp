@@ -1,11 +1,13 @@
 // Rendering benchmarks on the demo stage at 1920×1080, each pair measured side by side in one
 // loop (so machine load hits both alike), reporting medians (ms, from FrameStats) and ratios:
-// - DemoFirstVsLightOnly: the first frame of a fresh renderer and render index (refinement,
-//   uploads, program compiles) against a frame in which only the lights changed (target:
-//   ratio ≥ 3);
+// - DemoFirstVsLightOnly: on stages/demo_lighting.usda (the demo creature held still while the
+//   key light sweeps), the first frame of a fresh renderer and render index (refinement,
+//   uploads, program compiles, the surface capture) against the next frame, in which only the
+//   key light moved (relit; target: ratio ≥ 3);
 // - DemoCelVsLambert: the steady frame with full cel shading against a bare Lambert shader
 //   over the same geometry (target: cel ≤ 1.3× Lambert).
-// HDS_BENCH_STAGE overrides the stage, HDS_BENCH_RES (e.g. 960x540) the resolution.
+// HDS_BENCH_STAGE overrides the stage, HDS_BENCH_LIGHTING_STAGE the light-only sequence,
+// HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,9 +26,9 @@
 namespace hds {
 namespace {
 
-std::string BenchStagePath() {
-  const char* env = std::getenv("HDS_BENCH_STAGE");
-  return env ? env : HDS_SOURCE_DIR "/stages/demo.usda";
+std::string StagePath(const char* variable, const char* fallback) {
+  const char* env = std::getenv(variable);
+  return env ? env : std::string(HDS_SOURCE_DIR "/stages/") + fallback;
 }
 
 glm::ivec2 BenchResolution() {
@@ -42,14 +44,18 @@ struct BenchScene {
   std::unique_ptr<RenderDelegate> renderDelegate;
   std::string error;
 
-  static BenchScene& Get() {
-    static BenchScene scene;
+  static BenchScene& Demo() {
+    static BenchScene scene(StagePath("HDS_BENCH_STAGE", "demo.usda"));
     return scene;
   }
-  BenchScene() {
-    stage = Stage::Open(BenchStagePath(), diag);
+  static BenchScene& Lighting() {
+    static BenchScene scene(StagePath("HDS_BENCH_LIGHTING_STAGE", "demo_lighting.usda"));
+    return scene;
+  }
+  explicit BenchScene(const std::string& path) {
+    stage = Stage::Open(path, diag);
     renderDelegate = RenderDelegate::Create(&error);
-    if (!stage) error = "cannot open " + BenchStagePath();
+    if (!stage) error = "cannot open " + path;
   }
   bool Ok(benchmark::State& state) {
     if (!stage || !renderDelegate) state.SkipWithError(error.c_str());
@@ -86,7 +92,7 @@ RenderRequest Request(bool lambert) {
 }
 
 void DemoCelVsLambert(benchmark::State& state) {
-  BenchScene& scene = BenchScene::Get();
+  BenchScene& scene = BenchScene::Demo();
   if (!scene.Ok(state)) return;
   Frame frame(*scene.stage);
   const double start = scene.stage->timeRange().startTimeCode;
@@ -119,10 +125,11 @@ void DemoCelVsLambert(benchmark::State& state) {
 }
 
 // Per iteration a fresh renderer (no compiled programs, no textures, no targets) and render
-// index render the first frame of the sequence (refinement, uploads, program compiles), then a
-// frame in which only the lights changed. Creating the GL context is not part of either frame.
+// index render the first frame of the sequence (refinement, uploads, program compiles), then the
+// next frame, in which only the key light moved. Creating the GL context is not part of either
+// frame.
 void DemoFirstVsLightOnly(benchmark::State& state) {
-  BenchScene& scene = BenchScene::Get();
+  BenchScene& scene = BenchScene::Lighting();
   if (!scene.Ok(state)) return;
   const double start = scene.stage->timeRange().startTimeCode;
   std::vector<double> first, lightOnly, firstPrep, lightOnlyPrep, firstCpu, lightOnlyCpu;
@@ -137,10 +144,10 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
     firstCpu.push_back(ProcessCpuMs() - cpuStart);
     first.push_back(stats.TotalMs());
     firstPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
-    for (const auto& [path, light] : frame.index.lights())
-      frame.index.changeTracker().MarkDirty(path, Dirty::Params);
     cpuStart = ProcessCpuMs();
-    frame.Render(*renderer, start, Request(false), &stats);
+    frame.Render(*renderer, start + 1.0, Request(false), &stats);
+    if (stats.passes != std::vector<std::string>{"relight"})
+      return state.SkipWithError("the light-only frame was not relit");
     lightOnlyCpu.push_back(ProcessCpuMs() - cpuStart);
     lightOnly.push_back(stats.TotalMs());
     lightOnlyPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));

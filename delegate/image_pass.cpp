@@ -6,16 +6,10 @@ ImagePass::ImagePass() { glCreateVertexArrays(1, &emptyVao_); }
 
 ImagePass::~ImagePass() { glDeleteVertexArrays(1, &emptyVao_); }
 
-void ImagePass::Run(const GlProgram& program, const GlFramebuffer& target, Output output) const {
+void ImagePass::Run(const GlProgram& program, const GlFramebuffer& target) const {
   target.Bind();
   glDisable(GL_DEPTH_TEST);
-  if (output == Output::Add) {
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-  } else {
-    glDisable(GL_BLEND);
-  }
+  glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   program.Use();
   glBindVertexArray(emptyVao_);

@@ -16,12 +16,8 @@ class ImagePass {
   ImagePass(const ImagePass&) = delete;
   ImagePass& operator=(const ImagePass&) = delete;
 
-  // Replace: the program's output replaces the target's pixels. Add: it is added to them (each
-  // pixel's sum of one value and zeros is that value exactly).
-  enum class Output { Replace, Add };
-  // Binds `target`, disables depth testing, draws one covering triangle.
-  void Run(const GlProgram& program, const GlFramebuffer& target,
-           Output output = Output::Replace) const;
+  // Binds `target`, disables depth testing and blending, draws one covering triangle.
+  void Run(const GlProgram& program, const GlFramebuffer& target) const;
   // Binds `texture` to `unit` and points the program's sampler `name` at it.
   static void BindTexture(const GlProgram& program, const char* name, int unit, GLuint texture);
 

@@ -14,10 +14,13 @@ void SetThresholds(const GlProgram& p, const EdgeFieldSettings& s) {
   p.SetUniform("uThresholds.materialId", s.materialId);
 }
 
-// Tiles of the exact method's skip test: at least the search radius wide (so a seed in reach
-// lies in a pixel's tile or its 8 neighbours), and not so small that the tile steps cost more
-// than they save.
-constexpr int kMinTileSize = 8;
+// The fast path keeps 2R + 1 row distances per column in registers (the radius is compiled
+// in); wider fields take the plain passes.
+constexpr int kMaxFastRadius = 64;
+constexpr int kSeedRows = 4;   // HDS_SEED_ROWS of pass_edge_seed_words.comp.glsl
+constexpr int kLocalSize = 8;  // local_size_x of the edge compute programs
+
+int Groups(int invocations) { return (invocations + kLocalSize - 1) / kLocalSize; }
 
 void Scissor(const PixelRect& r) { glScissor(r.x0, r.y0, r.Width(), r.Height()); }
 
@@ -55,9 +58,11 @@ void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, float value) {
 
 }  // namespace
 
-bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, std::string* error) {
-  if (fb.IsValid() && fb.Width() == width && fb.Height() == height) return true;
-  return fb.Create(width, height, {GL_R32F}, false, error);
+bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format,
+                           std::string* error) {
+  if (fb.IsValid() && fb.Width() == width && fb.Height() == height && fb.ColorFormat(0) == format)
+    return true;
+  return fb.Create(width, height, {format}, false, error);
 }
 
 bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry,
@@ -65,7 +70,7 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
                         const PixelRect& needed, bool shortcuts, const EdgeFieldSettings& settings,
                         EdgeFieldMethod method, int samples, std::string* error) {
   passNames_.clear();
-  if (!Ensure(field_, width, height, error)) return false;
+  if (!Ensure(field_, width, height, GL_R32F, error)) return false;
   const char* vs = "pass_fullscreen.vert.glsl";
   const int radius = int(std::ceil(widthPixels));
   // The field where it is read, and every pixel within its reach (radius + 1 covers the seeds
@@ -85,57 +90,87 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
     passNames_.push_back("edgeSparse");
     return true;
   }
-  if (!Ensure(seeds_, width, height, error) || !Ensure(rows_, width, height, error)) return false;
+  ClearOutside(field_, fieldRect_, float(radius + 1));
+  // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
+  // the earlier steps cover that much more and no step reads a value no step wrote this frame.
+  const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
+  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
+  if (shortcuts && radius <= kMaxFastRadius)
+    return RunFast(shaders, geometry, material, width, height, radius, rowRect, seedRect, settings,
+                   error);
+
+  // The plain passes: every pixel compares its four neighbours and searches its whole window.
+  if (!Ensure(seeds_, width, height, GL_R32F, error) ||
+      !Ensure(rows_, width, height, GL_R32F, error))
+    return false;
   const GlProgram* seedProgram = shaders.Get(vs, "pass_edge_seeds.frag.glsl", {}, error);
   const GlProgram* rowProgram = shaders.Get(vs, "pass_edge_rows.frag.glsl", {}, error);
   const GlProgram* columnProgram = shaders.Get(vs, "pass_edge_columns.frag.glsl", {}, error);
-  const GlProgram* nearProgram = shaders.Get(vs, "pass_edge_near_tiles.frag.glsl", {}, error);
-  if (!seedProgram || !rowProgram || !columnProgram || !nearProgram) return false;
-  ClearOutside(field_, fieldRect_, float(radius + 1));
-  // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
-  // the earlier steps cover that much more and no pass reads a texel no pass wrote this frame.
-  // Seeds mark their tiles; tiles are cleared each frame, so only this frame's seeds count.
-  const int tile = std::max(radius, kMinTileSize);
-  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-  if (!Ensure(tiles_, tilesX, tilesY, error) || !Ensure(nearTiles_, tilesX, tilesY, error))
-    return false;
-  const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
-  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
-
-  Scissor(PixelRect::Whole(tilesX, tilesY));
-  tiles_.ClearColor(0, glm::vec4(0.0f));  // tiny; the seeds mark theirs
-  glBindImageTexture(0, tiles_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  if (!seedProgram || !rowProgram || !columnProgram) return false;
   ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
   ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
   SetThresholds(*seedProgram, settings);
-  seedProgram->SetUniform("uTileSize", tile);
-  seedProgram->SetUniform("uSkipBackground", shortcuts);
   RunIn(image, *seedProgram, seeds_, seedRect);
-  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the marks are read as a texture next
-
-  Scissor(PixelRect::Whole(tilesX, tilesY));
-  if (shortcuts) {
-    ImagePass::BindTexture(*nearProgram, "uTiles", 0, tiles_.ColorTexture(0));
-    RunIn(image, *nearProgram, nearTiles_, PixelRect::Whole(tilesX, tilesY));
-  } else {
-    nearTiles_.ClearColor(0, glm::vec4(1.0f));  // every tile searched
-  }
-
   ImagePass::BindTexture(*rowProgram, "uSeeds", 0, seeds_.ColorTexture(0));
-  ImagePass::BindTexture(*rowProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
-  rowProgram->SetUniform("uTileSize", tile);
   rowProgram->SetUniform("uRadius", radius);
   RunIn(image, *rowProgram, rows_, rowRect);
-
   ImagePass::BindTexture(*columnProgram, "uRowDistance", 0, rows_.ColorTexture(0));
-  ImagePass::BindTexture(*columnProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
-  columnProgram->SetUniform("uTileSize", tile);
   columnProgram->SetUniform("uRadius", radius);
   RunIn(image, *columnProgram, field_, fieldRect_);
-  passNames_ =
-      shortcuts ? std::vector<std::string>{"edgeSeeds", "edgeNearTiles", "edgeRows", "edgeColumns"}
-                : std::vector<std::string>{"edgeSeeds", "edgeRows", "edgeColumns"};
+  passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
+  return true;
+}
+
+bool EdgeFieldPass::RunFast(ShaderCache& shaders, GLuint geometry, GLuint material, int width,
+                            int height, int radius, const PixelRect& rowRect,
+                            const PixelRect& seedRect, const EdgeFieldSettings& settings,
+                            std::string* error) {
+  const std::vector<std::string> radiusDefine = {"HDS_EDGE_RADIUS " + std::to_string(radius)};
+  const GlProgram* seedProgram = shaders.GetCompute("pass_edge_seed_words.comp.glsl", {}, error);
+  const GlProgram* rowProgram =
+      shaders.GetCompute("pass_edge_row_words.comp.glsl", radiusDefine, error);
+  const GlProgram* columnProgram =
+      shaders.GetCompute("pass_edge_column_sweep.comp.glsl", radiusDefine, error);
+  if (!seedProgram || !rowProgram || !columnProgram) return false;
+  passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
+  if (fieldRect_.Empty()) return true;  // cleared to "nothing in reach" already
+  if (!Ensure(seedWords_, (width + 31) / 32, height, GL_R32UI, error) ||
+      !Ensure(rowWords_, width, height, GL_R16UI, error))
+    return false;
+
+  // Seeds: 32 pixels × kSeedRows rows per invocation, over the words covering seedRect.
+  const int firstWord = seedRect.x0 / 32, words = (seedRect.x1 - 1) / 32 - firstWord + 1;
+  const int blocks = (seedRect.Height() + kSeedRows - 1) / kSeedRows;
+  ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
+  ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
+  SetThresholds(*seedProgram, settings);
+  seedProgram->SetUniform("uFirst", glm::ivec2(firstWord, seedRect.y0));
+  seedProgram->SetUniform("uCount", glm::ivec2(words, blocks));
+  glBindImageTexture(0, seedWords_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
+  seedProgram->Use();
+  glDispatchCompute(GLuint(Groups(words)), GLuint(blocks), 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+
+  // Rows: one invocation per row of rowRect.
+  ImagePass::BindTexture(*rowProgram, "uSeedWords", 0, seedWords_.ColorTexture(0));
+  rowProgram->SetUniform("uRect", glm::ivec4(rowRect.x0, rowRect.y0, rowRect.x1, rowRect.y1));
+  glBindImageTexture(0, rowWords_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R16UI);
+  rowProgram->Use();
+  glDispatchCompute(GLuint(Groups(rowRect.Height())), 1, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+
+  // Columns: one invocation per column of the field rectangle.
+  ImagePass::BindTexture(*columnProgram, "uRowDistance", 0, rowWords_.ColorTexture(0));
+  columnProgram->SetUniform("uRect",
+                            glm::ivec4(fieldRect_.x0, fieldRect_.y0, fieldRect_.x1, fieldRect_.y1));
+  columnProgram->SetUniform("uHeight", height);
+  glBindImageTexture(0, field_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  columnProgram->Use();
+  glDispatchCompute(GLuint(Groups(fieldRect_.Width())), 1, 1);
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  // The field is read by the shading pass as a texture and read back through its framebuffer.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                  GL_PIXEL_BUFFER_BARRIER_BIT);
   return true;
 }
 

@@ -4,9 +4,12 @@
 // widest field any material asks for; each material's shader turns it into
 // E = max(0, 1 - d_E / w) with its own width (Eq. 5.10). Two methods: the thesis's sparse
 // sampling with M samples, and an exact separable distance transform over the dissimilarity
-// seeds (pixels with a dissimilar 4-neighbour), windowed to the width, that skips the tiles no
-// seed is near. Every pass runs only inside the rectangle the edge materials can cover, grown
-// by the field's reach; the rest of the field is cleared to "nothing in reach".
+// seeds (pixels with a dissimilar 4-neighbour), windowed to the width. The exact method runs as
+// three compute sweeps (seeds as bit words, row distances by bit search, columns with the
+// window in registers: O(1) reads per pixel); its plain fragment passes (every neighbour, every
+// window position) are the reference they must match. Every pass runs only inside the rectangle
+// the edge materials can cover, grown by the field's reach; the rest of the field is cleared
+// to "nothing in reach".
 
 #include <string>
 
@@ -27,9 +30,9 @@ class EdgeFieldPass {
   // reads d_E there): widthPixels + 1. `needed`: the pixels whose d_E is read (window
   // coordinates; EdgeMaterialRect). d_E is the whole-frame field's exactly inside `needed` grown
   // by ceil(widthPixels) + 1 (so every pixel of the band, background included, around what is
-  // read), "nothing in reach" outside. `shortcuts` false: the exact method compares and searches
-  // at every pixel (the reference its background and tile skips must match). Returns false with
-  // `error` when a program fails.
+  // read), "nothing in reach" outside. `shortcuts` false: the exact method runs its plain passes
+  // (the reference the sweeps must match; also taken for fields wider than the sweeps compile
+  // for). Returns false with `error` when a program fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry, GLuint material,
            int width, int height, float widthPixels, const PixelRect& needed, bool shortcuts,
            const EdgeFieldSettings& settings, EdgeFieldMethod method, int samples,
@@ -42,8 +45,12 @@ class EdgeFieldPass {
   const std::vector<std::string>& passNames() const { return passNames_; }
 
  private:
-  bool Ensure(GlFramebuffer& fb, int width, int height, std::string* error);
-  GlFramebuffer seeds_, tiles_, nearTiles_, rows_, field_;
+  bool Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error);
+  bool RunFast(ShaderCache& shaders, GLuint geometry, GLuint material, int width, int height,
+               int radius, const PixelRect& rowRect, const PixelRect& seedRect,
+               const EdgeFieldSettings& settings, std::string* error);
+  GlFramebuffer seeds_, rows_, field_;  // the plain passes (R32F) and d_E
+  GlFramebuffer seedWords_, rowWords_;  // the sweeps: R32UI seed bits, R16UI row distances
   std::vector<std::string> passNames_;
   PixelRect fieldRect_;
 };

@@ -39,4 +39,27 @@ const GlProgram* ShaderCache::Get(const std::string& vertexFile, const std::stri
   return (programs_[key] = std::move(program)).get();
 }
 
+const GlProgram* ShaderCache::GetCompute(const std::string& computeFile,
+                                         const std::vector<std::string>& defines,
+                                         std::string* error) {
+  std::string key = "compute|" + computeFile;
+  for (const std::string& d : defines) key += "|" + d;
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return it->second.get();
+
+  std::string assembleError;
+  const std::string cs = AssembleShaderSource(computeFile, defines, &assembleError);
+  if (cs.empty()) {
+    *error = "shader source missing: " + assembleError;
+    return nullptr;
+  }
+  auto program = std::make_unique<GlProgram>();
+  std::string buildError;
+  if (!program->Build({{GL_COMPUTE_SHADER, cs, computeFile}}, &buildError)) {
+    *error = buildError;
+    return nullptr;
+  }
+  return (programs_[key] = std::move(program)).get();
+}
+
 }  // namespace hds

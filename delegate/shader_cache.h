@@ -17,6 +17,9 @@ class ShaderCache {
   // lines after the version line. Returns null and fills `error` when a stage fails.
   const GlProgram* Get(const std::string& vertexFile, const std::string& fragmentFile,
                        const std::vector<std::string>& defines, std::string* error);
+  // A compute program from one library file (the same defines and errors as Get).
+  const GlProgram* GetCompute(const std::string& computeFile,
+                              const std::vector<std::string>& defines, std::string* error);
   size_t size() const { return programs_.size(); }
 
  private:

@@ -1,10 +1,8 @@
-// Edge field, exact method, step 4: the Euclidean distance to the nearest seed is the minimum
-// over the column of sqrt(rowDistance² + dy²) (a separable exact distance transform, windowed
-// to the field width). Each material turns d_E into E with its own width (Eq. 5.10). In tiles
-// no seed is near every row distance in reach is uRadius + 1: the result, without the loop.
+// Edge field, exact method, the plain reference step 3: the Euclidean distance to the nearest
+// seed is the minimum over the column of sqrt(rowDistance² + dy²) (a separable exact distance
+// transform, windowed to the field width). Each material turns d_E into E with its own width
+// (Eq. 5.10). pass_edge_column_sweep.comp.glsl is the fast path it checks.
 uniform sampler2D uRowDistance;
-uniform sampler2D uNearTiles;
-uniform int uTileSize;
 uniform int uRadius;
 
 layout(location = 0) out float oDistance;  // d_E in pixels, uRadius + 1 = beyond reach
@@ -13,8 +11,7 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   int height = textureSize(uRowDistance, 0).y;
   float best2 = 1.0e30f;
-  int reach = texelFetch(uNearTiles, p / uTileSize, 0).r > 0.5f ? uRadius : -1;
-  for (int dy = -reach; dy <= reach; ++dy) {
+  for (int dy = -uRadius; dy <= uRadius; ++dy) {
     int y = p.y + dy;
     if (y < 0 || y >= height) continue;
     float h = texelFetch(uRowDistance, ivec2(p.x, y), 0).r;

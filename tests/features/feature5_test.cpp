@@ -331,7 +331,7 @@ const glm::vec3 kCubeLight = glm::normalize(glm::vec3(0.0f, 0.981f, 0.196f));  /
 
 // widthOnLight: β^w of the light tone (β^h = 0): negative lowers its threshold near edges (a lit
 // band on dark faces), positive raises it (a dark band on lit faces).
-std::string CubeStage(double widthOnLight, bool edges = true) {
+std::string CubeStage(double widthOnLight, bool edges = true, double thickness = kThickness) {
   // Cage of stages/edge_cube.usda, half size, flat faceVarying normals per face.
   const char* faceNormals[6] = {"(0, 0, 1)",  "(0, 0, -1)", "(1, 0, 0)",
                                 "(-1, 0, 0)", "(0, 1, 0)",  "(0, -1, 0)"};
@@ -342,7 +342,7 @@ std::string CubeStage(double widthOnLight, bool edges = true) {
   if (edges)
     extra << "    float[] inputs:edge:width = [0, " << widthOnLight << "]\n"
           << "    float[] inputs:edge:height = [0, 0]\n"
-          << "    float inputs:edge:thickness = " << kThickness << "\n";
+          << "    float inputs:edge:thickness = " << thickness << "\n";
   std::ostringstream s;
   s << Header() << "def Xform \"World\" {\n"
     << "def Mesh \"Cube\" {\n  uniform token subdivisionScheme = \"none\"\n"
@@ -738,6 +738,53 @@ TEST(EdgeFieldShortcuts, ShadeExactlyAsThePlainWholeFrameField) {
         EXPECT_GT(ballClipped, 20) << "the field was not clipped at all";
       }
     }
+  }
+}
+
+// 8. The exact method's sweeps (seed bit words, row distances by bit search, columns with the
+// window in registers) give the plain passes' d_E bit for bit at every pixel: a cube twice the
+// size, whose screen rectangle covers the whole frame (so nothing is clipped), silhouettes at
+// the corners and creases inside, on a frame 150 px wide (rows end mid-word), for fields from
+// 1 px to wider than one 32-pixel word on each side, both column windows (a shift register up
+// to 15, a ring beyond), the widest the sweeps compile for (64), and one wider (the plain passes
+// then run both times).
+TEST(EdgeFieldSweeps, MatchThePlainPassesAtEveryPixelAndRadius) {
+  const glm::ivec2 res(150, 96);
+  for (const int radius : {1, 7, 15, 16, 31, 32, 33, 64, 65}) {
+    // A width just under the radius: ceil(w) = radius.
+    const double thickness = (radius - 0.25) * 1080.0 / res.y;
+    SCOPED_TRACE("radius " + std::to_string(radius));
+    std::string usda = CubeStage(-100.0, true, thickness);
+    const std::string rotate = "float3 xformOp:rotateXYZ = (30, -40, 0)\n";
+    const size_t at = usda.find(rotate);
+    ASSERT_NE(at, std::string::npos);
+    usda.replace(at, rotate.size(), rotate + "  float3 xformOp:scale = (2, 2, 2)\n");
+    const std::string order = "[\"xformOp:rotateXYZ\"]";
+    usda.replace(usda.find(order, at), order.size(), "[\"xformOp:scale\", \"xformOp:rotateXYZ\"]");
+    Diagnostics diag;
+    auto stage = Open(usda, diag);
+    ASSERT_TRUE(stage);
+    RenderRequest request;
+    request.resolution = res;
+    request.edgeMethod = EdgeFieldMethod::Exact;
+    RenderedFrame fast, plain;
+    ASSERT_TRUE(stage->Render(1, request, &fast));
+    request.edgeFieldReference = true;
+    ASSERT_TRUE(stage->Render(1, request, &plain));
+    const std::vector<float>& df = fast.result.edgeDistance;
+    const std::vector<float>& dp = plain.result.edgeDistance;
+    ASSERT_EQ(df.size(), size_t(res.x) * res.y);
+    ASSERT_EQ(dp.size(), df.size());
+    int differing = 0, inBand = 0, seeds = 0;
+    for (size_t i = 0; i < df.size(); ++i) {
+      differing += df[i] != dp[i];
+      inBand += dp[i] < float(radius + 1);
+      seeds += dp[i] == 0.0f;
+    }
+    EXPECT_EQ(differing, 0) << "of " << df.size() << " pixels";
+    EXPECT_GT(seeds, 100) << "silhouettes and creases are in view";
+    EXPECT_GT(inBand, std::min(radius, 8) * int(df.size()) / 64) << "the band is in view";
+    EXPECT_LT(inBand, int(df.size())) << "and not all of it";
   }
 }
 

@@ -39,17 +39,20 @@ void RunIn(const ImagePass& image, const GlProgram& program, const GlFramebuffer
   image.Run(program, target);
 }
 
-// Fills `fb` with `value` outside `rect`: four strips instead of the whole target.
-void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, float value) {
+PixelRect Intersection(const PixelRect& a, const PixelRect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// Fills `fb` with `value` outside `rect`, four strips instead of the whole target, but only
+// inside `dirty` (what may hold anything else).
+void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, const PixelRect& dirty,
+                  float value) {
   const int w = fb.Width(), h = fb.Height();
-  if (rect.Empty()) {
-    Scissor(PixelRect::Whole(w, h));
-    fb.ClearColor(0, glm::vec4(value));
-    return;
-  }
-  for (const PixelRect& strip :
-       {PixelRect{0, 0, w, rect.y0}, PixelRect{0, rect.y1, w, h},
-        PixelRect{0, rect.y0, rect.x0, rect.y1}, PixelRect{rect.x1, rect.y0, w, rect.y1}}) {
+  const PixelRect strips[4] = {rect.Empty() ? PixelRect::Whole(w, h) : PixelRect{0, 0, w, rect.y0},
+                               PixelRect{0, rect.y1, w, h}, PixelRect{0, rect.y0, rect.x0, rect.y1},
+                               PixelRect{rect.x1, rect.y0, w, rect.y1}};
+  for (int i = 0; i < (rect.Empty() ? 1 : 4); ++i) {
+    const PixelRect strip = Intersection(strips[i], dirty);
     if (strip.Empty()) continue;
     Scissor(strip);
     fb.ClearColor(0, glm::vec4(value));
@@ -57,6 +60,17 @@ void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, float value) {
 }
 
 }  // namespace
+
+void EdgeFieldPass::ClearField(float value) {
+  // Outside the last frame's rectangle the field holds the last frame's "nothing in reach"
+  // already: only that rectangle's part outside this one needs clearing (most frames: none).
+  const bool kept = fieldValid_ && keptValue_ == value;
+  ClearOutside(field_, fieldRect_,
+               kept ? keptRect_ : PixelRect::Whole(field_.Width(), field_.Height()), value);
+  fieldValid_ = true;
+  keptValue_ = value;
+  keptRect_ = fieldRect_;
+}
 
 bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format,
                            std::string* error) {
@@ -70,6 +84,8 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
                         const PixelRect& needed, bool shortcuts, const EdgeFieldSettings& settings,
                         EdgeFieldMethod method, int samples, std::string* error) {
   passNames_.clear();
+  if (!field_.IsValid() || field_.Width() != width || field_.Height() != height)
+    fieldValid_ = false;  // a new texture: nothing cleared yet
   if (!Ensure(field_, width, height, GL_R32F, error)) return false;
   const char* vs = "pass_fullscreen.vert.glsl";
   const int radius = int(std::ceil(widthPixels));
@@ -80,7 +96,7 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   if (method == EdgeFieldMethod::Sparse) {
     const GlProgram* p = shaders.Get(vs, "pass_edge_sparse.frag.glsl", {}, error);
     if (!p) return false;
-    ClearOutside(field_, fieldRect_, widthPixels + 1.0f);
+    ClearField(widthPixels + 1.0f);
     ImagePass::BindTexture(*p, "uGeometry", 0, geometry);
     ImagePass::BindTexture(*p, "uMaterial", 1, material);
     SetThresholds(*p, settings);
@@ -90,7 +106,7 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
     passNames_.push_back("edgeSparse");
     return true;
   }
-  ClearOutside(field_, fieldRect_, float(radius + 1));
+  ClearField(float(radius + 1));
   // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
   // the earlier steps cover that much more and no step reads a value no step wrote this frame.
   const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);

@@ -46,6 +46,7 @@ class EdgeFieldPass {
 
  private:
   bool Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error);
+  void ClearField(float value);
   bool RunFast(ShaderCache& shaders, GLuint geometry, GLuint material, int width, int height,
                int radius, const PixelRect& rowRect, const PixelRect& seedRect,
                const EdgeFieldSettings& settings, std::string* error);
@@ -53,6 +54,10 @@ class EdgeFieldPass {
   GlFramebuffer seedWords_, rowWords_;  // the sweeps: R32UI seed bits, R16UI row distances
   std::vector<std::string> passNames_;
   PixelRect fieldRect_;
+  // field_ holds keptValue_ everywhere outside keptRect_ (when fieldValid_).
+  bool fieldValid_ = false;
+  float keptValue_ = 0.0f;
+  PixelRect keptRect_;
 };
 
 }  // namespace hds

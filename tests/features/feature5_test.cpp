@@ -679,6 +679,13 @@ TEST(EdgeFieldShortcuts, ShadeExactlyAsThePlainWholeFrameField) {
       request.edgeFieldReference = true;
       ASSERT_TRUE(stage->Render(1, request, &whole));
       ASSERT_EQ(clipped.stats.passes, whole.stats.passes);
+      // Clipped again after the whole-frame field: what that field left outside the rectangle
+      // is cleared (each frame clears only what the last one may have written).
+      RenderedFrame again;
+      request.edgeFieldReference = false;
+      ASSERT_TRUE(stage->Render(1, request, &again));
+      EXPECT_TRUE(again.result.edgeDistance == clipped.result.edgeDistance);
+      EXPECT_TRUE(again.result.color == clipped.result.color);
       // What the shading read is the same: every channel of every pixel, bit for bit.
       ASSERT_EQ(clipped.result.color.size(), whole.result.color.size());
       int differing = 0;

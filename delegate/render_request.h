@@ -27,7 +27,8 @@ struct RenderRequest {
   // against the plainest pass over the same geometry).
   bool bareLambert = false;
   // The edge field by its plain passes over the whole frame: no clipping to the materials that
-  // read it, no skipping of tiles no seed is near (checks that the shortcuts change nothing).
+  // read it, and for the exact method the per-pixel fragment passes instead of the compute
+  // sweeps (checks that the shortcuts change nothing).
   bool edgeFieldReference = false;
 };
 

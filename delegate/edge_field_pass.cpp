@@ -17,7 +17,8 @@ void SetThresholds(const GlProgram& p, const EdgeFieldSettings& s) {
 // The fast path keeps 2R + 1 row distances per column in registers (the radius is compiled
 // in); wider fields take the plain passes.
 constexpr int kMaxFastRadius = 64;
-constexpr int kSeedRows = 4;   // HDS_SEED_ROWS of pass_edge_seed_words.comp.glsl
+// Rows per seeds invocation (HDS_SEED_ROWS): 2 is slower, 4 to 16 measure alike.
+constexpr int kSeedRows = 4;
 constexpr int kLocalSize = 8;  // local_size_x of the edge compute programs
 
 int Groups(int invocations) { return (invocations + kLocalSize - 1) / kLocalSize; }
@@ -142,7 +143,8 @@ bool EdgeFieldPass::RunFast(ShaderCache& shaders, GLuint geometry, GLuint materi
                             const PixelRect& seedRect, const EdgeFieldSettings& settings,
                             std::string* error) {
   const std::vector<std::string> radiusDefine = {"HDS_EDGE_RADIUS " + std::to_string(radius)};
-  const GlProgram* seedProgram = shaders.GetCompute("pass_edge_seed_words.comp.glsl", {}, error);
+  const GlProgram* seedProgram = shaders.GetCompute(
+      "pass_edge_seed_words.comp.glsl", {"HDS_SEED_ROWS " + std::to_string(kSeedRows)}, error);
   const GlProgram* rowProgram =
       shaders.GetCompute("pass_edge_row_words.comp.glsl", radiusDefine, error);
   const GlProgram* columnProgram =

@@ -7,7 +7,7 @@
 // is symmetric, bit for bit, so a pair compared once is what each of its pixels would compute.
 #include "hds_edge.glsl"
 
-#define HDS_SEED_ROWS 4
+// HDS_SEED_ROWS: the rows per invocation, defined by EdgeFieldPass.
 
 layout(local_size_x = 8, local_size_y = 1, local_size_z = 1) in;
 

@@ -14,10 +14,14 @@ void SetThresholds(const GlProgram& p, const EdgeFieldSettings& s) {
   p.SetUniform("uThresholds.materialId", s.materialId);
 }
 
-// Tiles of the exact method's skip test: at least the search radius wide (so a seed in reach
-// lies in a pixel's tile or its 8 neighbours), and not so small that the tile steps cost more
-// than they save.
-constexpr int kMinTileSize = 8;
+// The fast path keeps 2R + 1 row distances per column in registers (the radius is compiled
+// in); wider fields take the plain passes.
+constexpr int kMaxFastRadius = 64;
+// Rows per seeds invocation (HDS_SEED_ROWS): 2 is slower, 4 to 16 measure alike.
+constexpr int kSeedRows = 4;
+constexpr int kLocalSize = 8;  // local_size_x of the edge compute programs
+
+int Groups(int invocations) { return (invocations + kLocalSize - 1) / kLocalSize; }
 
 void Scissor(const PixelRect& r) { glScissor(r.x0, r.y0, r.Width(), r.Height()); }
 
@@ -36,17 +40,20 @@ void RunIn(const ImagePass& image, const GlProgram& program, const GlFramebuffer
   image.Run(program, target);
 }
 
-// Fills `fb` with `value` outside `rect`: four strips instead of the whole target.
-void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, float value) {
+PixelRect Intersection(const PixelRect& a, const PixelRect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// Fills `fb` with `value` outside `rect`, four strips instead of the whole target, but only
+// inside `dirty` (what may hold anything else).
+void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, const PixelRect& dirty,
+                  float value) {
   const int w = fb.Width(), h = fb.Height();
-  if (rect.Empty()) {
-    Scissor(PixelRect::Whole(w, h));
-    fb.ClearColor(0, glm::vec4(value));
-    return;
-  }
-  for (const PixelRect& strip :
-       {PixelRect{0, 0, w, rect.y0}, PixelRect{0, rect.y1, w, h},
-        PixelRect{0, rect.y0, rect.x0, rect.y1}, PixelRect{rect.x1, rect.y0, w, rect.y1}}) {
+  const PixelRect strips[4] = {rect.Empty() ? PixelRect::Whole(w, h) : PixelRect{0, 0, w, rect.y0},
+                               PixelRect{0, rect.y1, w, h}, PixelRect{0, rect.y0, rect.x0, rect.y1},
+                               PixelRect{rect.x1, rect.y0, w, rect.y1}};
+  for (int i = 0; i < (rect.Empty() ? 1 : 4); ++i) {
+    const PixelRect strip = Intersection(strips[i], dirty);
     if (strip.Empty()) continue;
     Scissor(strip);
     fb.ClearColor(0, glm::vec4(value));
@@ -55,9 +62,22 @@ void ClearOutside(const GlFramebuffer& fb, const PixelRect& rect, float value) {
 
 }  // namespace
 
-bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, std::string* error) {
-  if (fb.IsValid() && fb.Width() == width && fb.Height() == height) return true;
-  return fb.Create(width, height, {GL_R32F}, false, error);
+void EdgeFieldPass::ClearField(float value) {
+  // Outside the last frame's rectangle the field holds the last frame's "nothing in reach"
+  // already: only that rectangle's part outside this one needs clearing (most frames: none).
+  const bool kept = fieldValid_ && keptValue_ == value;
+  ClearOutside(field_, fieldRect_,
+               kept ? keptRect_ : PixelRect::Whole(field_.Width(), field_.Height()), value);
+  fieldValid_ = true;
+  keptValue_ = value;
+  keptRect_ = fieldRect_;
+}
+
+bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format,
+                           std::string* error) {
+  if (fb.IsValid() && fb.Width() == width && fb.Height() == height && fb.ColorFormat(0) == format)
+    return true;
+  return fb.Create(width, height, {format}, false, error);
 }
 
 bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry,
@@ -65,7 +85,9 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
                         const PixelRect& needed, bool shortcuts, const EdgeFieldSettings& settings,
                         EdgeFieldMethod method, int samples, std::string* error) {
   passNames_.clear();
-  if (!Ensure(field_, width, height, error)) return false;
+  if (!field_.IsValid() || field_.Width() != width || field_.Height() != height)
+    fieldValid_ = false;  // a new texture: nothing cleared yet
+  if (!Ensure(field_, width, height, GL_R32F, error)) return false;
   const char* vs = "pass_fullscreen.vert.glsl";
   const int radius = int(std::ceil(widthPixels));
   // The field where it is read, and every pixel within its reach (radius + 1 covers the seeds
@@ -75,7 +97,7 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   if (method == EdgeFieldMethod::Sparse) {
     const GlProgram* p = shaders.Get(vs, "pass_edge_sparse.frag.glsl", {}, error);
     if (!p) return false;
-    ClearOutside(field_, fieldRect_, widthPixels + 1.0f);
+    ClearField(widthPixels + 1.0f);
     ImagePass::BindTexture(*p, "uGeometry", 0, geometry);
     ImagePass::BindTexture(*p, "uMaterial", 1, material);
     SetThresholds(*p, settings);
@@ -85,57 +107,88 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
     passNames_.push_back("edgeSparse");
     return true;
   }
-  if (!Ensure(seeds_, width, height, error) || !Ensure(rows_, width, height, error)) return false;
+  ClearField(float(radius + 1));
+  // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
+  // the earlier steps cover that much more and no step reads a value no step wrote this frame.
+  const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
+  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
+  if (shortcuts && radius <= kMaxFastRadius)
+    return RunFast(shaders, geometry, material, width, height, radius, rowRect, seedRect, settings,
+                   error);
+
+  // The plain passes: every pixel compares its four neighbours and searches its whole window.
+  if (!Ensure(seeds_, width, height, GL_R32F, error) ||
+      !Ensure(rows_, width, height, GL_R32F, error))
+    return false;
   const GlProgram* seedProgram = shaders.Get(vs, "pass_edge_seeds.frag.glsl", {}, error);
   const GlProgram* rowProgram = shaders.Get(vs, "pass_edge_rows.frag.glsl", {}, error);
   const GlProgram* columnProgram = shaders.Get(vs, "pass_edge_columns.frag.glsl", {}, error);
-  const GlProgram* nearProgram = shaders.Get(vs, "pass_edge_near_tiles.frag.glsl", {}, error);
-  if (!seedProgram || !rowProgram || !columnProgram || !nearProgram) return false;
-  ClearOutside(field_, fieldRect_, float(radius + 1));
-  // Each step reads its input up to `radius` away (columns: vertically; rows: horizontally), so
-  // the earlier steps cover that much more and no pass reads a texel no pass wrote this frame.
-  // Seeds mark their tiles; tiles are cleared each frame, so only this frame's seeds count.
-  const int tile = std::max(radius, kMinTileSize);
-  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-  if (!Ensure(tiles_, tilesX, tilesY, error) || !Ensure(nearTiles_, tilesX, tilesY, error))
-    return false;
-  const PixelRect rowRect = fieldRect_.Grown(0, radius).ClampedTo(width, height);
-  const PixelRect seedRect = rowRect.Grown(radius, 0).ClampedTo(width, height);
-
-  Scissor(PixelRect::Whole(tilesX, tilesY));
-  tiles_.ClearColor(0, glm::vec4(0.0f));  // tiny; the seeds mark theirs
-  glBindImageTexture(0, tiles_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  if (!seedProgram || !rowProgram || !columnProgram) return false;
   ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
   ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
   SetThresholds(*seedProgram, settings);
-  seedProgram->SetUniform("uTileSize", tile);
-  seedProgram->SetUniform("uSkipBackground", shortcuts);
   RunIn(image, *seedProgram, seeds_, seedRect);
-  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);  // the marks are read as a texture next
-
-  Scissor(PixelRect::Whole(tilesX, tilesY));
-  if (shortcuts) {
-    ImagePass::BindTexture(*nearProgram, "uTiles", 0, tiles_.ColorTexture(0));
-    RunIn(image, *nearProgram, nearTiles_, PixelRect::Whole(tilesX, tilesY));
-  } else {
-    nearTiles_.ClearColor(0, glm::vec4(1.0f));  // every tile searched
-  }
-
   ImagePass::BindTexture(*rowProgram, "uSeeds", 0, seeds_.ColorTexture(0));
-  ImagePass::BindTexture(*rowProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
-  rowProgram->SetUniform("uTileSize", tile);
   rowProgram->SetUniform("uRadius", radius);
   RunIn(image, *rowProgram, rows_, rowRect);
-
   ImagePass::BindTexture(*columnProgram, "uRowDistance", 0, rows_.ColorTexture(0));
-  ImagePass::BindTexture(*columnProgram, "uNearTiles", 1, nearTiles_.ColorTexture(0));
-  columnProgram->SetUniform("uTileSize", tile);
   columnProgram->SetUniform("uRadius", radius);
   RunIn(image, *columnProgram, field_, fieldRect_);
-  passNames_ =
-      shortcuts ? std::vector<std::string>{"edgeSeeds", "edgeNearTiles", "edgeRows", "edgeColumns"}
-                : std::vector<std::string>{"edgeSeeds", "edgeRows", "edgeColumns"};
+  passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
+  return true;
+}
+
+bool EdgeFieldPass::RunFast(ShaderCache& shaders, GLuint geometry, GLuint material, int width,
+                            int height, int radius, const PixelRect& rowRect,
+                            const PixelRect& seedRect, const EdgeFieldSettings& settings,
+                            std::string* error) {
+  const std::vector<std::string> radiusDefine = {"HDS_EDGE_RADIUS " + std::to_string(radius)};
+  const GlProgram* seedProgram = shaders.GetCompute(
+      "pass_edge_seed_words.comp.glsl", {"HDS_SEED_ROWS " + std::to_string(kSeedRows)}, error);
+  const GlProgram* rowProgram =
+      shaders.GetCompute("pass_edge_row_words.comp.glsl", radiusDefine, error);
+  const GlProgram* columnProgram =
+      shaders.GetCompute("pass_edge_column_sweep.comp.glsl", radiusDefine, error);
+  if (!seedProgram || !rowProgram || !columnProgram) return false;
+  passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
+  if (fieldRect_.Empty()) return true;  // cleared to "nothing in reach" already
+  if (!Ensure(seedWords_, (width + 31) / 32, height, GL_R32UI, error) ||
+      !Ensure(rowWords_, width, height, GL_R16UI, error))
+    return false;
+
+  // Seeds: 32 pixels × kSeedRows rows per invocation, over the words covering seedRect.
+  const int firstWord = seedRect.x0 / 32, words = (seedRect.x1 - 1) / 32 - firstWord + 1;
+  const int blocks = (seedRect.Height() + kSeedRows - 1) / kSeedRows;
+  ImagePass::BindTexture(*seedProgram, "uGeometry", 0, geometry);
+  ImagePass::BindTexture(*seedProgram, "uMaterial", 1, material);
+  SetThresholds(*seedProgram, settings);
+  seedProgram->SetUniform("uFirst", glm::ivec2(firstWord, seedRect.y0));
+  seedProgram->SetUniform("uCount", glm::ivec2(words, blocks));
+  glBindImageTexture(0, seedWords_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
+  seedProgram->Use();
+  glDispatchCompute(GLuint(Groups(words)), GLuint(blocks), 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+
+  // Rows: one invocation per row of rowRect.
+  ImagePass::BindTexture(*rowProgram, "uSeedWords", 0, seedWords_.ColorTexture(0));
+  rowProgram->SetUniform("uRect", glm::ivec4(rowRect.x0, rowRect.y0, rowRect.x1, rowRect.y1));
+  glBindImageTexture(0, rowWords_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R16UI);
+  rowProgram->Use();
+  glDispatchCompute(GLuint(Groups(rowRect.Height())), 1, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+
+  // Columns: one invocation per column of the field rectangle.
+  ImagePass::BindTexture(*columnProgram, "uRowDistance", 0, rowWords_.ColorTexture(0));
+  columnProgram->SetUniform("uRect",
+                            glm::ivec4(fieldRect_.x0, fieldRect_.y0, fieldRect_.x1, fieldRect_.y1));
+  columnProgram->SetUniform("uHeight", height);
+  glBindImageTexture(0, field_.ColorTexture(0), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  columnProgram->Use();
+  glDispatchCompute(GLuint(Groups(fieldRect_.Width())), 1, 1);
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  // The field is read by the shading pass as a texture and read back through its framebuffer.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                  GL_PIXEL_BUFFER_BARRIER_BIT);
   return true;
 }
 

@@ -286,9 +286,14 @@ bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* d
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // GL returns the bottom row first; callers and image files want the top row first. Mesa
+  // inverts while it copies (MESA_pack_invert); elsewhere the rows are swapped below.
+  static const bool packInvert = epoxy_has_gl_extension("GL_MESA_pack_invert");
+  if (packInvert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
   if (!depth) glNamedFramebufferReadBuffer(fbo_, GLenum(GL_COLOR_ATTACHMENT0 + attachment));
   glReadnPixels(0, 0, width_, height_, format, type, GLsizei(bytes), data);
   const GLenum glError = glGetError();
+  if (packInvert) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   glPixelStorei(GL_PACK_ALIGNMENT, previousAlignment);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, previousPackBuffer);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, previousRead);
@@ -296,7 +301,7 @@ bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* d
     return Fail(error, "glReadPixels(" + GlEnumName(format) + ", " + GlEnumName(type) + ") of " +
                            (depth ? std::string("depth") : GlEnumName(formats_[attachment])) +
                            " failed: " + GlEnumName(glError));
-  // GL returns the bottom row first; callers and image files want the top row first.
+  if (packInvert) return true;
   const size_t rowBytes = bytes / size_t(height_);
   std::vector<uint8_t> row(rowBytes);
   uint8_t* pixels = static_cast<uint8_t*>(data);

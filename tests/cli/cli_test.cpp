@@ -299,6 +299,33 @@ TEST_F(Cli, FramesWithAovsAndStats) {
   EXPECT_EQ(stats["frames"][2]["compiledPrograms"].get<int>(), 0);
 }
 
+// A sequence in which only a light moves is relit after its first frame; --no-relight draws
+// every frame. The progress line names the pass.
+TEST_F(Cli, LightOnlyFramesAreRelitUnlessAskedNotTo) {
+  for (bool relight : {true, false}) {
+    SCOPED_TRACE(relight);
+    std::vector<std::string> args = {"render",   "stages/demo_lighting.usda",
+                                     "--frames", "1-3",
+                                     "-o",       Out("l.#.png"),
+                                     "--stats",  Out("l.json"),
+                                     "--res",    "64x36"};
+    if (!relight) args.push_back("--no-relight");
+    RunResult r = RunHds(args);
+    EXPECT_NO_SIGNAL(r);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::ifstream in(Out("l.json"));
+    nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
+    ASSERT_FALSE(stats.is_discarded());
+    ASSERT_EQ(stats["frames"].size(), 3u);
+    for (int f = 0; f < 3; ++f) {
+      const std::string pass = relight && f > 0 ? "relight" : "shade";
+      EXPECT_EQ(stats["frames"][f]["passes"], nlohmann::json::array({pass})) << f;
+      EXPECT_NE(r.output.find("frame " + std::to_string(f + 1) + ": "), std::string::npos);
+    }
+    EXPECT_EQ(r.output.find("(relight)") == std::string::npos, !relight) << r.output;
+  }
+}
+
 TEST_F(Cli, InspectPrintsThePrimTree) {
   RunResult r = RunHds({"inspect", "stages/demo.usda"});
   EXPECT_NO_SIGNAL(r);

@@ -8,15 +8,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
+
+#include "shading/temporary_file.h"
 
 namespace hds {
 namespace fs = std::filesystem;
@@ -45,26 +45,9 @@ FileKind KindOf(const std::string& ext) {
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
 
 // Unique enough beside the pid for temporary names; unlike std::random_device it cannot throw.
-std::string RandomHex() {
-  static std::atomic<unsigned> counter{0};
-  const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-  char text[16];
-  std::snprintf(text, sizeof text, "%08x", unsigned(now * 2654435761u) ^ (counter++ << 20));
-  return text;
-}
-
 fs::path DirectoryOf(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   return parent.empty() ? fs::path(".") : parent;
-}
-
-// <dir>/.<name>.tmp-<pid>-<random>.<ext>: hidden, unique, and the real extension last so OIIO
-// picks the writer from it.
-fs::path TemporaryPathFor(const std::string& path) {
-  const fs::path target(path);
-  const std::string name = "." + target.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                           RandomHex() + target.extension().string();
-  return DirectoryOf(path) / name;
 }
 
 bool ValidateLayers(const ImageLayers& image, std::string* error) {
@@ -255,7 +238,7 @@ bool WriteImage(const std::string& path, const ImageLayers& layers, std::string*
     return fail(message);
   }
 
-  const fs::path temporary = TemporaryPathFor(path);
+  const fs::path temporary = TemporaryPathBeside(path);
   auto failAndClean = [&](const std::string& what) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
@@ -298,7 +281,7 @@ bool CheckWritable(const std::string& outputPattern, std::string* error) {
     return fail("'" + directory.string() + "' is not a directory");
   // Probe by creating a file: permission bits alone miss read-only mounts and root.
   const fs::path probe =
-      directory / (".hds-write-probe-" + std::to_string(getpid()) + "-" + RandomHex());
+      directory / (".hds-write-probe-" + std::to_string(getpid()) + "-" + UniqueSuffix());
   const int fd = ::open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600);
   if (fd < 0)
     return fail("directory '" + directory.string() + "' is not writable: " + std::strerror(errno));

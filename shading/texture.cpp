@@ -5,7 +5,12 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "shading/temporary_file.h"
 
 namespace hds {
 namespace {
@@ -194,11 +199,6 @@ glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, 
 bool WriteImage(const std::string& path, int width, int height, int channels,
                 const std::vector<float>& texels, Diagnostics& diag) {
   SourceLocation where{path, 0, 0, ""};
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    diag.Error(where, "cannot write image (unknown format?): " + OIIO::geterror());
-    return false;
-  }
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   TypeDesc format =
@@ -208,11 +208,27 @@ bool WriteImage(const std::string& path, int width, int height, int channels,
     spec.alpha_channel = 3;
     spec.attribute("oiio:UnassociatedAlpha", 1);
   }
-  if (!out->open(path, spec) || !out->write_image(TypeDesc::FLOAT, texels.data()) ||
-      !out->close()) {
-    diag.Error(where, "cannot write image: " + out->geterror());
+  // Written beside the target and renamed over it once complete: a failed write leaves what
+  // was there.
+  const std::string temporary = TemporaryPathBeside(path);
+  auto fail = [&](const std::string& what) {
+    std::remove(temporary.c_str());
+    diag.Error(where, what);
     return false;
-  }
+  };
+  if (width <= 0 || height <= 0 || channels < 1 || channels > 4 ||
+      texels.size() != size_t(width) * height * channels)
+    return fail("cannot write image: " + std::to_string(width) + "x" + std::to_string(height) +
+                "x" + std::to_string(channels) + " does not match " +
+                std::to_string(texels.size()) + " values");
+  auto out = OIIO::ImageOutput::create(temporary);
+  if (!out) return fail("cannot write image (unknown format?): " + OIIO::geterror());
+  if (!out->open(temporary, spec) || !out->write_image(TypeDesc::FLOAT, texels.data()) ||
+      !out->close())
+    return fail("cannot write image: " + out->geterror());
+  out.reset();
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    return fail(std::string("cannot replace the file: ") + std::strerror(errno));
   return true;
 }
 

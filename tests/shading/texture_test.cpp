@@ -4,6 +4,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <limits>
 
 #include "tests/shading/test_util.h"
@@ -151,6 +152,28 @@ TEST(Texture, WriteImageRoundTripsStraightAlpha) {
   glm::vec4 c = tex->Fetch(0, 0, 0);
   EXPECT_NEAR(c.w, 128 / 255.0f, 1e-6f);
   EXPECT_NEAR(c.x, c.w, 1e-6f);  // associated alpha
+}
+
+// Generated maps are written beside the target and renamed over it: a write that fails keeps
+// the file that was there and leaves nothing behind.
+TEST(Texture, FailedWriteKeepsTheExistingFileAndLeavesNoTemporary) {
+  const std::string dir = test::TempDir("texatomic");
+  const std::string path = dir + "/map.png";
+  Diagnostics diag;
+  ASSERT_TRUE(WriteImage(path, 2, 1, 1, {0.0f, 1.0f}, diag));
+  EXPECT_FALSE(WriteImage(path, 2, 1, 1, {0.5f}, diag));  // one value short
+  ASSERT_TRUE(diag.HasErrors());
+  EXPECT_EQ(diag.Errors().back().where.file, path);
+  EXPECT_NE(diag.Errors().back().message.find("does not match"), std::string::npos);
+  EXPECT_FALSE(WriteImage(dir + "/map.unknownformat", 2, 1, 1, {0.5f, 0.5f}, diag));
+  auto tex = Texture::Load(path, TextureRole::Data, diag);
+  ASSERT_TRUE(tex);
+  EXPECT_EQ(tex->Fetch(0, 0, 0).x, 0.0f);
+  EXPECT_EQ(tex->Fetch(0, 1, 0).x, 1.0f);
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    files.push_back(entry.path().filename().string());
+  EXPECT_EQ(files, std::vector<std::string>{"map.png"});
 }
 
 }  // namespace

@@ -144,14 +144,7 @@ void LimitTessellator::ControlPoints(int kind, int channel, const float* coarse,
   float* src = points->data();
   for (int l = 1; l < refiner_->GetNumLevels(); ++l) {
     float* dst = src + count(l - 1) * size_t(width);
-    rows::WithRows(src, dst, width, [&](auto s, auto d) {
-      if (kind == 0)
-        primvarRefiner.Interpolate(l, s, d);
-      else if (kind == 1)
-        primvarRefiner.InterpolateVarying(l, s, d);
-      else
-        primvarRefiner.InterpolateFaceVarying(l, s, d, channel);
-    });
+    rows::InterpolateLevel(primvarRefiner, kind, channel, l, src, dst, width);
     src = dst;
   }
   const Far::StencilTableReal<float>* table =

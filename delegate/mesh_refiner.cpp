@@ -471,14 +471,7 @@ void MeshRefiner::Impl::LevelByLevel(int kind, int channel, const float* coarse,
   for (int l = 1; l <= level; ++l) {
     std::vector<float>& dstBuf = (l == level) ? *refined : ((l % 2) ? a : b);
     dstBuf.resize(count(l) * size_t(width));
-    WithRows(src, dstBuf.data(), width, [&](auto s, auto d) {
-      if (kind == 0)
-        primvarRefiner.Interpolate(l, s, d);
-      else if (kind == 1)
-        primvarRefiner.InterpolateVarying(l, s, d);
-      else
-        primvarRefiner.InterpolateFaceVarying(l, s, d, channel);
-    });
+    rows::InterpolateLevel(primvarRefiner, kind, channel, l, src, dstBuf.data(), width);
     src = dstBuf.data();
   }
 }

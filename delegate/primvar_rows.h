@@ -3,6 +3,8 @@
 // Far::PatchTable's local point stencils interpolate (Clear + AddWithWeight). Internal to
 // delegate/mesh_refiner.cpp and delegate/limit_tessellator.cpp.
 
+#include <opensubdiv/far/primvarRefiner.h>
+
 #include <algorithm>
 
 namespace hds {
@@ -51,6 +53,20 @@ inline void WithRows(const float* src, float* dst, int width, Fn&& fn) {
     default:
       return fn(FloatRows{const_cast<float*>(src), width}, FloatRows{dst, width});
   }
+}
+
+// Refinement level `level` of a primvar of `width` floats per value, from level - 1 (`src`) into
+// `dst`. kind: 0 vertex, 1 varying, 2 face-varying (of `channel`).
+inline void InterpolateLevel(const OpenSubdiv::Far::PrimvarRefiner& refiner, int kind, int channel,
+                             int level, const float* src, float* dst, int width) {
+  WithRows(src, dst, width, [&](auto s, auto d) {
+    if (kind == 0)
+      refiner.Interpolate(level, s, d);
+    else if (kind == 1)
+      refiner.InterpolateVarying(level, s, d);
+    else
+      refiner.InterpolateFaceVarying(level, s, d, channel);
+  });
 }
 
 }  // namespace rows

@@ -71,7 +71,6 @@ struct RenderDelegate::FrameSetup {
   bool aovs = false;
   bool capture = false;  // the shading pass keeps the surface capture
   int captureFirst = 0;  // its first color attachment
-  SurfaceCaptureKey captureKey;
   EdgeFieldSettings edgeSettings;
   std::map<std::string, float> materialIds;  // g-buffer ids, background -1
 };
@@ -471,16 +470,17 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   // Relight when only lights changed since the capture was kept; keep one when the stage
   // varies nothing but its lights, so that its later frames can be relit.
   frame.captureFirst = frame.aovs ? 4 : 1;
-  frame.captureKey = {frame.internalWidth,       frame.internalHeight,  frame.aovs,
-                      request.precision,         request.edgeMethod,    request.edgeSamples,
-                      frame.viewProjection,      frame.viewRotation,    frame.eye,
-                      frame.camera.orthographic, index.surfaceVersion()};
+  const SurfaceCaptureKey captureKey = {
+      frame.internalWidth,       frame.internalHeight,  frame.aovs,
+      request.precision,         request.edgeMethod,    request.edgeSamples,
+      frame.viewProjection,      frame.viewRotation,    frame.eye,
+      frame.camera.orthographic, index.surfaceVersion()};
   bool allToon = !frame.materialIds.empty();
   for (const auto& [path, id] : frame.materialIds)
     allToon = allToon && !index.MaterialFor(path).IsLitSphere();
   const bool relightable =
       request.relight && !request.bareLambert && !request.edgeFieldReference && allToon;
-  const bool relight = relightable && !meshesChanged && capture_ && *capture_ == frame.captureKey;
+  const bool relight = relightable && !meshesChanged && capture_ && *capture_ == captureKey;
   frame.capture = !relight && relightable && index.OnlyLightsVaryOverTime() &&
                   frame.materialIds.size() <= kMaxCaptureSlots;
   if (!relight) capture_.reset();  // drawing replaces what was kept
@@ -524,7 +524,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     stats.passes.push_back(request.bareLambert ? "lambert" : "shade");
     stats.AddTime(request.bareLambert ? "lambert" : "shade", FinishAndMeasure(start));
     if (frame.capture) {
-      capture_ = frame.captureKey;
+      capture_ = captureKey;
       // The relight programs of these lights, now: the later frames are expected to need them.
       for (const auto& [path, slot] : frame.materialIds)
         if (!RelightProgram(index.MaterialFor(path), frame, &error)) return fail("relight pass");

@@ -41,7 +41,6 @@ struct SurfaceCaptureKey {
            viewProjection == o.viewProjection && viewRotation == o.viewRotation && eye == o.eye &&
            orthographic == o.orthographic && surfaceVersion == o.surfaceVersion;
   }
-  bool operator!=(const SurfaceCaptureKey& o) const { return !(*this == o); }
 };
 
 }  // namespace hds

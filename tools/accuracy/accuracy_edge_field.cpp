@@ -16,7 +16,6 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   auto scene = AccuracyScene::Open(options.edgeStage, error);
   if (!scene) return false;
   RenderRequest request;
-  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = 1;  // d_E comes back only for a per-output-pixel field
   request.edgeMethod = EdgeFieldMethod::Exact;

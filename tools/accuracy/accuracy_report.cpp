@@ -31,8 +31,12 @@ bool AccuracyScene::Render(RenderDelegate& delegate, const RenderRequest& reques
   stats->frame = time_;
   index_->SetTime(time_);
   index_->Sync(levelOverride, *stats);
+  // Every frame is drawn: a repeated frame of a still stage would otherwise be relit, and the
+  // report times and compares the passes of the setting under test.
+  RenderRequest drawn = request;
+  drawn.relight = false;
   const auto start = std::chrono::steady_clock::now();
-  const bool ok = delegate.Render(*index_, *sceneDelegate_, request, *stats, result, diag_);
+  const bool ok = delegate.Render(*index_, *sceneDelegate_, drawn, *stats, result, diag_);
   *wallMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!ok) *error = "render failed";

@@ -77,7 +77,6 @@ bool SweepSubdivision(RenderDelegate& delegate, const AccuracyOptions& options, 
   const int referenceLevel = options.quick ? 3 : 6;
 
   RenderRequest request;
-  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = 1;  // coverage per pixel center: the silhouette itself
   request.wantDepth = true;

@@ -13,7 +13,6 @@ bool SweepSupersample(RenderDelegate& delegate, const AccuracyOptions& options, 
       options.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 3, 4};
   const int referenceFactor = options.quick ? 4 : 8;
   RenderRequest request;
-  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = referenceFactor;
   RenderResult result;
@@ -54,7 +53,6 @@ bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   auto scene = AccuracyScene::Open(options.stage, error);
   if (!scene) return false;
   RenderRequest request;
-  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = 1;
   request.precision = ColorPrecision::Float32;

@@ -17,7 +17,6 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
   const int referenceFactor = options.quick ? 4 : 8;
   // Per subsample the footprint is small; trilinear picks the mip level for it.
   RenderRequest request;
-  request.relight = false;  // every frame measured is drawn
   request.resolution = options.resolution;
   request.supersample = referenceFactor;
   request.litSphereFilter = MapFilter::Trilinear;

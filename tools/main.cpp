@@ -1,4 +1,6 @@
 // hdstylized: render, inspect, paint and benchmark stylized USD stages.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -21,6 +23,12 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Each frame llvmpipe bins its draws, and the image writer converts, in memory freed at the
+  // frame's end. With glibc's defaults the heap gives it back to the kernel and the next frame
+  // faults it in again as zeroed pages: 11 ms of a 29 ms Lambert frame, 200 ms of a 300 ms EXR
+  // write at 1080p (docs/performance.md). Kept, each frame reuses the last one's memory.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -54,6 +54,8 @@ void DrainGlErrors() {
   }
 }
 
+bool gDriverRowInversion = true;  // AllowDriverRowInversion
+
 }  // namespace
 
 std::string GlEnumName(GLenum value) {
@@ -275,6 +277,8 @@ size_t GlFramebuffer::ReadSize(int attachment, GLenum format, GLenum type,
   return size_t(width_) * height_ * pixelBytes;
 }
 
+void GlFramebuffer::AllowDriverRowInversion(bool allow) { gDriverRowInversion = allow; }
+
 bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* data, size_t bytes,
                              std::string* error) const {
   const bool depth = attachment == kDepthAttachment;
@@ -288,7 +292,8 @@ bool GlFramebuffer::ReadInto(int attachment, GLenum format, GLenum type, void* d
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // GL returns the bottom row first; callers and image files want the top row first. Mesa
   // inverts while it copies (MESA_pack_invert); elsewhere the rows are swapped below.
-  static const bool packInvert = epoxy_has_gl_extension("GL_MESA_pack_invert");
+  static const bool driverInverts = epoxy_has_gl_extension("GL_MESA_pack_invert");
+  const bool packInvert = driverInverts && gDriverRowInversion;
   if (packInvert) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
   if (!depth) glNamedFramebufferReadBuffer(fbo_, GLenum(GL_COLOR_ATTACHMENT0 + attachment));
   glReadnPixels(0, 0, width_, height_, format, type, GLsizei(bytes), data);

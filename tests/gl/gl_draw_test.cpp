@@ -33,9 +33,28 @@ constexpr int kSize = 64;
 
 using GlDraw = GlTest;
 
+// Each read-back test runs with the driver's row inversion (MESA_pack_invert) and with the swap
+// after reading that other drivers get.
+class GlReadBack : public GlTest, public ::testing::WithParamInterface<bool> {
+ protected:
+  void SetUp() override {
+    GlTest::SetUp();
+    GlFramebuffer::AllowDriverRowInversion(GetParam());
+  }
+  void TearDown() override {
+    GlFramebuffer::AllowDriverRowInversion(true);
+    GlTest::TearDown();
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(RowOrder, GlReadBack, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "DriverInverts" : "RowsSwapped";
+                         });
+
 // A triangle only in the top half of clip space (y > 0) must land in the top rows of the
 // buffer ReadPixels returns; the bottom half keeps the exact clear values.
-TEST_F(GlDraw, TriangleInTopHalfReadsBackTopDownWithExactValues) {
+TEST_P(GlReadBack, TriangleInTopHalfReadsBackTopDownWithExactValues) {
   GlFramebuffer fbo;
   std::string error;
   ASSERT_TRUE(fbo.Create(kSize, kSize, {GL_RGBA32F, GL_R32UI}, true, &error)) << error;

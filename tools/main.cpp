@@ -25,8 +25,8 @@ const char* kUsage =
 int main(int argc, char** argv) {
   // Each frame llvmpipe bins its draws, and the image writer converts, in memory freed at the
   // frame's end. With glibc's defaults the heap gives it back to the kernel and the next frame
-  // faults it in again as zeroed pages: 11 ms of a 29 ms Lambert frame, 200 ms of a 300 ms EXR
-  // write at 1080p (docs/performance.md). Kept, each frame reuses the last one's memory.
+  // faults it in again as zeroed pages: 10–15 ms of a 26–38 ms Lambert frame, 210 ms of a 300 ms
+  // EXR write at 1080p (docs/performance.md). Kept, each frame reuses the last one's memory.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {

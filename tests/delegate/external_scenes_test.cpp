@@ -77,7 +77,9 @@ TEST_P(ExternalScene, Renders) {
       << (stage->diagnostics().Errors().empty() ? "" : stage->diagnostics().Errors()[0].Format());
   int covered = 0;
   for (size_t i = 3; i < f.result.color.size(); i += 4) covered += f.result.color[i] > 0.0f;
-  if (GetParam().hasGeometry) EXPECT_GT(covered, 0) << "nothing drawn";
+  if (GetParam().hasGeometry) {
+    EXPECT_GT(covered, 0) << "nothing drawn";
+  }
   for (float v : f.result.color) ASSERT_TRUE(std::isfinite(v));
 }
 

@@ -75,7 +75,9 @@ TEST(SubdivisionRender, SilhouetteConvergesToTheLimitSurface) {
     const double error = std::abs(SilhouetteHalfWidth(f.result) - limit);
     EXPECT_LE(error, previousError + pixel) << "level " << level;
     previousError = error;
-    if (level == 0) EXPECT_NEAR(SilhouetteHalfWidth(f.result), 1.0, pixel) << "level 0 is the cage";
+    if (level == 0) {
+      EXPECT_NEAR(SilhouetteHalfWidth(f.result), 1.0, pixel) << "level 0 is the cage";
+    }
   }
   EXPECT_LE(previousError, 1.5 * pixel) << "level 4 within a pixel and a half of the limit";
 }

@@ -389,8 +389,9 @@ TEST(LitSphereRender, HighlightTransformMovesTurnsAndStretchesTheHighlight) {
     EXPECT_NEAR(got.centroid.x, want.centroid.x, 0.02f);
     EXPECT_NEAR(got.centroid.y, want.centroid.y, 0.02f);
     EXPECT_NEAR(got.major / got.minor, want.major / want.minor, 0.15f * want.major / want.minor);
-    if (want.major / want.minor > 1.5f)
+    if (want.major / want.minor > 1.5f) {
       EXPECT_NEAR(axis180(got.axisDegrees), axis180(want.axisDegrees), 4.0f);
+    }
     seen.push_back(got);
   }
   // What the parameters say, in image terms.

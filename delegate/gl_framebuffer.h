@@ -64,10 +64,6 @@ class GlFramebuffer {
   // an unknown attachment, a format/type this does not size, a GL error, or a `T` that does not
   // divide the pixel size. A vector that already has the frame's size is reused as it is: no
   // allocation, no zero-fill (a 1080p RGBA32F frame is 33 MB).
-  // Where the driver offers GL_MESA_pack_invert it returns the rows top-down; elsewhere they are
-  // swapped after reading. AllowDriverRowInversion(false) takes the swap everywhere, so tests on
-  // Mesa cover the path other drivers take.
-  static void AllowDriverRowInversion(bool allow);
   template <class T>
   bool ReadPixels(int attachment, GLenum format, GLenum type, std::vector<T>* out,
                   std::string* error) const {
@@ -77,6 +73,11 @@ class GlFramebuffer {
     out->resize(bytes / sizeof(T));
     return ReadInto(attachment, format, type, out->data(), bytes, error);
   }
+
+  // Where the driver offers GL_MESA_pack_invert it returns the rows top-down; elsewhere they are
+  // swapped after reading. AllowDriverRowInversion(false) takes the swap everywhere, so tests on
+  // Mesa cover the path other drivers take.
+  static void AllowDriverRowInversion(bool allow);
 
  private:
   // The byte size of a read of `attachment` as `format`/`type`; 0 with `error` when it cannot be.

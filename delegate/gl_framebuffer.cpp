@@ -226,6 +226,14 @@ void GlFramebuffer::DrawOnlyFirst(int count) const {
   glNamedFramebufferDrawBuffers(fbo_, GLsizei(buffers.size()), buffers.data());
 }
 
+void GlFramebuffer::DrawOnly(const std::vector<bool>& written) const {
+  std::vector<GLenum> buffers;
+  for (int i = 0; i < ColorCount(); ++i)
+    buffers.push_back(i < int(written.size()) && written[i] ? GLenum(GL_COLOR_ATTACHMENT0 + i)
+                                                            : GLenum(GL_NONE));
+  glNamedFramebufferDrawBuffers(fbo_, GLsizei(buffers.size()), buffers.data());
+}
+
 void GlFramebuffer::ClearColor(int index, const glm::vec4& value) const {
   glClearNamedFramebufferfv(fbo_, GL_COLOR, index, glm::value_ptr(value));
 }

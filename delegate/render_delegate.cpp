@@ -68,11 +68,23 @@ struct RenderDelegate::FrameSetup {
   glm::mat4 viewRotation = glm::mat4(1.0f);
   std::vector<sl::ShadingLight> lights;
   bool edgeField = false;
+  // The AOV attachments (1: normal, 2: position + depth, 3: id): all of them exist when any
+  // AOV is requested, only the requested ones are drawn, cleared and read back.
   bool aovs = false;
+  bool aovNormal = false, aovPosition = false, aovId = false;
   bool capture = false;  // the shading pass keeps the surface capture
   int captureFirst = 0;  // its first color attachment
   EdgeFieldSettings edgeSettings;
   std::map<std::string, float> materialIds;  // g-buffer ids, background -1
+
+  // Per color attachment of the shading and resolve targets: whether this frame draws it.
+  std::vector<bool> Written() const {
+    std::vector<bool> written = {true};
+    if (aovs) written.insert(written.end(), {aovNormal, aovPosition, aovId});
+    if (capture) written.insert(written.end(), kCaptureTargetCount, true);
+    return written;
+  }
+  int AovTargets() const { return (aovNormal ? 1 : 0) | (aovPosition ? 2 : 0) | (aovId ? 4 : 0); }
 };
 
 std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
@@ -246,10 +258,11 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
                     frame.capture))
     return false;
   shadeTarget_.Bind();
-  shadeTarget_.DrawOnlyFirst(shadeTarget_.ColorCount());  // a relight frame drew color only
+  const std::vector<bool> written = frame.Written();
+  shadeTarget_.DrawOnly(written);  // (a relight frame drew color only)
   // The capture is read only where the stencil holds a material slot: it needs no clear.
   for (int i = 0; i < (frame.capture ? frame.captureFirst : shadeTarget_.ColorCount()); ++i)
-    shadeTarget_.ClearColor(i, glm::vec4(0.0f));
+    if (written[i]) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
   shadeTarget_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -364,44 +377,54 @@ bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
     ImagePass::BindTexture(*program, "uId", 3, shadeTarget_.ColorTexture(3));
   }
   program->SetUniform("uFactor", frame.factor);
+  resolveTarget_.DrawOnly(frame.Written());
   image_->Run(*program, resolveTarget_);
   return true;
 }
 
 bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error) {
   const GlFramebuffer& source = frame.factor > 1 ? resolveTarget_ : shadeTarget_;
+  const RenderRequest& request = *frame.request;
+  const size_t n = size_t(frame.width) * frame.height;
   result->width = frame.width;
   result->height = frame.height;
+  // Every buffer keeps its storage from the last frame: resizing to the same size writes nothing,
+  // and ReadPixels fills a buffer of the right size in place (a 1080p AOV is 8-33 MB).
+  auto size = [](std::vector<float>& v, bool wanted, size_t count) {
+    if (wanted)
+      v.resize(count);
+    else
+      v.clear();
+  };
+  const bool wantPosition = request.wantPosition;
+  size(result->normal, frame.aovNormal, 3 * n);
+  size(result->depth, frame.aovPosition, n);
+  size(result->position, wantPosition, 3 * n);
   if (!source.ReadPixels(0, GL_RGBA, GL_FLOAT, &result->color, error)) return false;
-  result->normal.clear();
-  result->position.clear();
-  result->depth.clear();
-  result->id.clear();
-  result->edgeDistance.clear();  // refilled only when this frame's field is per output pixel
-  if (frame.aovs) {
-    std::vector<float> normal, position, id;
-    if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &normal, error) ||
-        !source.ReadPixels(2, GL_RGBA, GL_FLOAT, &position, error) ||
-        !source.ReadPixels(3, GL_RED, GL_FLOAT, &id, error))
-      return false;
-    const size_t n = size_t(frame.width) * frame.height;
-    if (frame.request->wantNormal) {
-      result->normal.resize(3 * n);
-      for (size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) result->normal[3 * i + c] = normal[4 * i + c];
-    }
-    if (frame.request->wantDepth || frame.request->wantPosition) {
-      result->depth.resize(n);
-      if (frame.request->wantPosition) result->position.resize(3 * n);
-      for (size_t i = 0; i < n; ++i) {
-        result->depth[i] = position[4 * i + 3];
-        if (frame.request->wantPosition)
-          for (int c = 0; c < 3; ++c)  // drawn relative to the eye
-            result->position[3 * i + c] = float(double(position[4 * i + c]) + frame.eye[c]);
-      }
-    }
-    if (frame.request->wantId) result->id = std::move(id);
+  if (frame.aovNormal) {
+    if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &readNormal_, error)) return false;
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) result->normal[3 * i + c] = readNormal_[4 * i + c];
   }
+  if (frame.aovPosition) {
+    if (!source.ReadPixels(2, GL_RGBA, GL_FLOAT, &readPosition_, error)) return false;
+    for (size_t i = 0; i < n; ++i) {
+      result->depth[i] = readPosition_[4 * i + 3];
+      if (wantPosition)
+        for (int c = 0; c < 3; ++c)  // drawn relative to the eye
+          result->position[3 * i + c] = float(double(readPosition_[4 * i + c]) + frame.eye[c]);
+    }
+  }
+  if (frame.aovId) {
+    if (!source.ReadPixels(3, GL_RED, GL_FLOAT, &result->id, error)) return false;
+  } else {
+    result->id.clear();
+  }
+  // d_E is per output pixel only without supersampling.
+  if (frame.edgeField && frame.factor == 1)
+    return edgeField_->distanceTarget().ReadPixels(0, GL_RED, GL_FLOAT, &result->edgeDistance,
+                                                   error);
+  result->edgeDistance.clear();
   return true;
 }
 
@@ -419,7 +442,10 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
       std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
   frame.internalWidth = frame.width * frame.factor;
   frame.internalHeight = frame.height * frame.factor;
-  frame.aovs = request.wantDepth || request.wantNormal || request.wantId || request.wantPosition;
+  frame.aovNormal = request.wantNormal;
+  frame.aovPosition = request.wantDepth || request.wantPosition;
+  frame.aovId = request.wantId;
+  frame.aovs = frame.aovNormal || frame.aovPosition || frame.aovId;
   frame.edgeSettings = settings.edge;
 
   std::string contextError;
@@ -471,10 +497,9 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   // varies nothing but its lights, so that its later frames can be relit.
   frame.captureFirst = frame.aovs ? 4 : 1;
   const SurfaceCaptureKey captureKey = {
-      frame.internalWidth,       frame.internalHeight,  frame.aovs,
-      request.precision,         request.edgeMethod,    request.edgeSamples,
-      frame.viewProjection,      frame.viewRotation,    frame.eye,
-      frame.camera.orthographic, index.surfaceVersion()};
+      frame.internalWidth, frame.internalHeight,      frame.AovTargets(),    request.precision,
+      request.edgeMethod,  request.edgeSamples,       frame.viewProjection,  frame.viewRotation,
+      frame.eye,           frame.camera.orthographic, index.surfaceVersion()};
   bool allToon = !frame.materialIds.empty();
   for (const auto& [path, id] : frame.materialIds)
     allToon = allToon && !index.MaterialFor(path).IsLitSphere();
@@ -540,9 +565,6 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
 
   start = Clock::now();
   if (!ReadBack(frame, result, &error)) return fail("read back");
-  if (frame.edgeField && frame.factor == 1) {
-    edgeField_->distanceTarget().ReadPixels(0, GL_RED, GL_FLOAT, &result->edgeDistance, &error);
-  }
   result->primPaths.clear();
   for (const auto& [path, mesh] : index.meshes()) result->primPaths.push_back(path);
   stats.AddTime("readback", FinishAndMeasure(start));

@@ -75,6 +75,8 @@ class RenderDelegate {
   // The key of the surface capture shadeTarget_ holds; nullopt when it holds none.
   std::optional<SurfaceCaptureKey> capture_;
   GlFramebuffer resolveTarget_;  // the same channels at the output resolution
+  // RGBA read-backs of the normal and position AOVs, kept across frames (ReadBack).
+  std::vector<float> readNormal_, readPosition_;
 };
 
 }  // namespace hds

@@ -25,7 +25,7 @@ constexpr size_t kMaxCaptureSlots = 255;  // 8-bit stencil
 // whose key differs draws the meshes again.
 struct SurfaceCaptureKey {
   int width = 0, height = 0;  // internal (supersampled) resolution
-  bool aovs = false;
+  int aovTargets = 0;         // FrameSetup::AovTargets(): the AOV attachments drawn
   ColorPrecision precision = ColorPrecision::Float32;
   EdgeFieldMethod edgeMethod = EdgeFieldMethod::Exact;
   int edgeSamples = 0;
@@ -36,8 +36,8 @@ struct SurfaceCaptureKey {
   uint64_t surfaceVersion = 0;
 
   bool operator==(const SurfaceCaptureKey& o) const {
-    return width == o.width && height == o.height && aovs == o.aovs && precision == o.precision &&
-           edgeMethod == o.edgeMethod && edgeSamples == o.edgeSamples &&
+    return width == o.width && height == o.height && aovTargets == o.aovTargets &&
+           precision == o.precision && edgeMethod == o.edgeMethod && edgeSamples == o.edgeSamples &&
            viewProjection == o.viewProjection && viewRotation == o.viewRotation && eye == o.eye &&
            orthographic == o.orthographic && surfaceVersion == o.surfaceVersion;
   }

@@ -124,6 +124,17 @@ TEST(Relight, AnyChangeButLightsDrawsAgain) {
   EXPECT_EQ(f.stats.passes, Passes{"lambert"});
   ASSERT_TRUE(a->Render(7, Request(true, glm::ivec2(96, 54)), &f));
   EXPECT_EQ(f.stats.passes, Passes{"shade"});  // the Lambert frame replaced the capture
+  // Another set of AOVs: drawn (only the requested AOV targets were drawn and kept).
+  RenderRequest depth = Request(true, glm::ivec2(96, 54));
+  depth.wantDepth = true;
+  ASSERT_TRUE(a->Render(8, depth, &f));
+  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  ASSERT_TRUE(a->Render(9, depth, &f));
+  EXPECT_EQ(f.stats.passes, Passes{"relight"});
+  RenderRequest id = Request(true, glm::ivec2(96, 54));
+  id.wantId = true;
+  ASSERT_TRUE(a->Render(10, id, &f));
+  EXPECT_EQ(f.stats.passes, Passes{"shade"});
 }
 
 TEST(Relight, StagesWhoseMeshesMoveKeepNoCapture) {

@@ -259,7 +259,7 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     return false;
   shadeTarget_.Bind();
   const std::vector<bool> written = frame.Written();
-  shadeTarget_.DrawOnly(written);  // (a relight frame drew color only)
+  shadeTarget_.DrawOnly(written);  // also after a relight frame, which drew color only
   // The capture is read only where the stencil holds a material slot: it needs no clear.
   for (int i = 0; i < (frame.capture ? frame.captureFirst : shadeTarget_.ColorCount()); ++i)
     if (written[i]) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
@@ -396,10 +396,9 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
     else
       v.clear();
   };
-  const bool wantPosition = request.wantPosition;
   size(result->normal, frame.aovNormal, 3 * n);
   size(result->depth, frame.aovPosition, n);
-  size(result->position, wantPosition, 3 * n);
+  size(result->position, request.wantPosition, 3 * n);
   if (!source.ReadPixels(0, GL_RGBA, GL_FLOAT, &result->color, error)) return false;
   if (frame.aovNormal) {
     if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &readNormal_, error)) return false;
@@ -410,7 +409,7 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
     if (!source.ReadPixels(2, GL_RGBA, GL_FLOAT, &readPosition_, error)) return false;
     for (size_t i = 0; i < n; ++i) {
       result->depth[i] = readPosition_[4 * i + 3];
-      if (wantPosition)
+      if (request.wantPosition)
         for (int c = 0; c < 3; ++c)  // drawn relative to the eye
           result->position[3 * i + c] = float(double(readPosition_[4 * i + c]) + frame.eye[c]);
     }

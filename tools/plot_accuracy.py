@@ -73,14 +73,24 @@ def plot(knob, path):
     plt.close(fig)
 
 
+# Times within this factor of the fastest count as equal: on a shared or software-rendered
+# machine one setting's time moves by ~10% between runs, and a pick must not flip with it.
+TIME_TIE = 1.10
+
+
 def cheapest_under(knob, limit, errors=None):
-    """The fastest setting whose error is at most `limit` (else the most accurate one)."""
+    """Of the settings whose error is at most `limit`, the most accurate among those about as
+    fast as the fastest (within TIME_TIE; a cost that is not a time, such as key counts,
+    ties only when equal); none within `limit`: the most accurate one."""
     ms = column(knob, knob["time_column"])
     err = errors if errors is not None else column(knob, knob["error_column"])
     ok = [i for i in range(len(ms)) if err[i] <= limit]
     if not ok:
         return knob["settings"][min(range(len(err)), key=lambda i: err[i])]
-    return knob["settings"][min(ok, key=lambda i: ms[i])]
+    tie = TIME_TIE if "ms" in knob["time_column"].split("_") else 1.0
+    fastest = min(ms[i] for i in ok)
+    tied = [i for i in ok if ms[i] <= fastest * tie]
+    return knob["settings"][min(tied, key=lambda i: (err[i], ms[i]))]
 
 
 # Error budgets per use, in each knob's error column's units: what a viewer tolerates while
@@ -170,8 +180,10 @@ def main():
               "Data: [`%s.csv`](%s)." % (knob["id"], os.path.relpath(
                   os.path.join(a.out, knob["id"] + ".csv"), md_dir)), ""]
         sections += s
-    lines += ["", "Each cell is the fastest setting whose error is within that use's budget "
-              "(the most accurate one when none is); for key offsets the fewest keys.", ""]
+    lines += ["", "Each cell is, of the settings whose error is within that use's budget, the "
+              "most accurate among those within %d%% of the fastest one's time (run-to-run "
+              "noise; the most accurate setting when none is within budget); for key offsets "
+              "the fewest keys." % round((TIME_TIE - 1) * 100), ""]
     with open(a.md, "w") as f:
         f.write("\n".join(lines + sections))
 

@@ -136,6 +136,44 @@ TEST(BenchAccuracy, QuickRunWritesParsableReport) {
   fs::remove_all(out);
 }
 
+// The report's picks (tools/plot_accuracy.py) on a knob with known rows: within budget, of the
+// settings about as fast as the fastest (within 10%, run-to-run noise), the most accurate.
+TEST(BenchAccuracy, RecommendationsPreferAccuracyAmongEquallyFastSettings) {
+  const fs::path out =
+      fs::temp_directory_path() / ("hds_accuracy_picks_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  // Budgets of "precision": 0.02 / 1/255 / 0.5/255. "fast" is out of budget but for preview;
+  // "half" is 5% faster than "float" (a tie), with a larger error.
+  const nlohmann::json knob = {{"id", "precision"},
+                               {"title", "Render target precision"},
+                               {"stage", "test"},
+                               {"reference", "a crafted table"},
+                               {"notes", nlohmann::json::array()},
+                               {"columns", {"max_abs", "ms_frame"}},
+                               {"rows", {{0.0, 15.0}, {0.001, 14.3}, {0.01, 10.0}}},
+                               {"settings", {"float", "half", "fast"}},
+                               {"default", 0},
+                               {"time_column", "ms_frame"},
+                               {"error_column", "max_abs"}};
+  const nlohmann::json report = {{"quick", true},
+                                 {"repeats", 1},
+                                 {"machine", {{"cpu", "test"}, {"renderer", "test"}}},
+                                 {"resolution", {8, 8}},
+                                 {"knobs", {knob}}};
+  std::ofstream(out / "accuracy.json") << report.dump();
+  // The system python, with python3-matplotlib, as `hdstylized bench accuracy` runs it.
+  const std::string cmd = "/usr/bin/python3 " HDS_SOURCE_DIR "/tools/plot_accuracy.py '" +
+                          (out / "accuracy.json").string() + "' --out '" + out.string() +
+                          "' --md '" + (out / "accuracy.md").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string md = ReadFile(out / "accuracy.md");
+  // Preview: only "fast" is within 10% of the fastest. Lookdev and final: "half" is the
+  // fastest within budget, "float" ties with it and is exact.
+  EXPECT_NE(md.find("| fast | float | float |"), std::string::npos) << md;
+  fs::remove_all(out);
+}
+
 TEST(BenchAccuracy, BadFlagsFailWithUsage) {
   FILE* pipe = popen((kBinary + " bench accuracy --res 12 2>&1").c_str(), "r");
   ASSERT_NE(pipe, nullptr);

@@ -219,13 +219,6 @@ void GlFramebuffer::Bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-void GlFramebuffer::DrawOnlyFirst(int count) const {
-  std::vector<GLenum> buffers;
-  for (int i = 0; i < std::min(count, ColorCount()); ++i)
-    buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
-  glNamedFramebufferDrawBuffers(fbo_, GLsizei(buffers.size()), buffers.data());
-}
-
 void GlFramebuffer::DrawOnly(const std::vector<bool>& written) const {
   std::vector<GLenum> buffers;
   for (int i = 0; i < ColorCount(); ++i)

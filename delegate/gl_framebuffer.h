@@ -44,13 +44,10 @@ class GlFramebuffer {
   bool HasStencil() const { return stencil_; }
 
   // Binds as GL_FRAMEBUFFER and sets the viewport. Every color attachment is drawn unless
-  // DrawOnlyFirst or DrawOnly limited them.
+  // DrawOnly limited them.
   void Bind() const;
-  // Draws into color attachments [0, count) only (all: ColorCount()); the others keep their
-  // contents and may be sampled meanwhile.
-  void DrawOnlyFirst(int count) const;
-  // Draws into the color attachments i with written[i] (missing entries: not drawn); the
-  // fragment outputs of the others are dropped.
+  // Draws into the color attachments i with written[i] only (missing entries: not drawn); the
+  // others keep their contents and may be sampled meanwhile.
   void DrawOnly(const std::vector<bool>& written) const;
 
   // Clears one color attachment; use the overload that matches the format's kind

@@ -44,7 +44,6 @@ FileKind KindOf(const std::string& ext) {
 
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
 
-// Unique enough beside the pid for temporary names; unlike std::random_device it cannot throw.
 fs::path DirectoryOf(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   return parent.empty() ? fs::path(".") : parent;

@@ -43,6 +43,15 @@ bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& fo
   return fb.Create(w, h, formats, depth, error, stencil);
 }
 
+// The camera uniforms of pass_view.glsl. Positions are drawn relative to the eye, so the eye
+// is the origin.
+void SetViewUniforms(const GlProgram& program, const glm::mat4& viewRotation, bool orthographic) {
+  program.SetUniform("uView", viewRotation);
+  program.SetUniform("uEye", glm::vec3(0.0f));
+  program.SetUniform("uViewForward", -glm::vec3(glm::inverse(viewRotation)[2]));
+  program.SetUniform("uOrthographic", orthographic ? 1 : 0);
+}
+
 // Back faces of single-sided prims are culled (USD's doubleSided = false); a mirroring
 // transform flips which winding faces the camera.
 void SetFaceCulling(const MeshPrim& mesh, const glm::dmat4& model) {
@@ -70,21 +79,21 @@ struct RenderDelegate::FrameSetup {
   bool edgeField = false;
   // The AOV attachments (1: normal, 2: position + depth, 3: id): all of them exist when any
   // AOV is requested, only the requested ones are drawn, cleared and read back.
-  bool aovs = false;
   bool aovNormal = false, aovPosition = false, aovId = false;
   bool capture = false;  // the shading pass keeps the surface capture
-  int captureFirst = 0;  // its first color attachment
   EdgeFieldSettings edgeSettings;
   std::map<std::string, float> materialIds;  // g-buffer ids, background -1
 
   // Per color attachment of the shading and resolve targets: whether this frame draws it.
   std::vector<bool> Written() const {
     std::vector<bool> written = {true};
-    if (aovs) written.insert(written.end(), {aovNormal, aovPosition, aovId});
+    if (Aovs()) written.insert(written.end(), {aovNormal, aovPosition, aovId});
     if (capture) written.insert(written.end(), kCaptureTargetCount, true);
     return written;
   }
   int AovTargets() const { return (aovNormal ? 1 : 0) | (aovPosition ? 2 : 0) | (aovId ? 4 : 0); }
+  bool Aovs() const { return AovTargets() != 0; }
+  int CaptureFirst() const { return Aovs() ? 4 : 1; }  // the capture's first color attachment
 };
 
 std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
@@ -158,10 +167,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
   glDepthFunc(GL_LESS);
   program->Use();
   program->SetUniform("uViewProjection", frame.viewProjection);
-  program->SetUniform("uView", frame.viewRotation);
-  program->SetUniform("uEye", glm::vec3(0.0f));
-  program->SetUniform("uViewForward", -glm::vec3(glm::inverse(frame.viewRotation)[2]));
-  program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+  SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
     const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh->worldTransform();
@@ -185,7 +191,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
                                               Diagnostics& diag, FrameStats& stats,
                                               std::string* error) {
   std::vector<std::string> defines;
-  if (frame.aovs) defines.push_back("HDS_AOVS");
+  if (frame.Aovs()) defines.push_back("HDS_AOVS");
   if (frame.request->bareLambert) {
     const GlProgram* program =
         shaders_->Get("pass_mesh.vert.glsl", "pass_lambert.frag.glsl", defines, error);
@@ -229,7 +235,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   if (edge) defines.push_back("HDS_EDGE_FIELD");
   if (frame.capture) {
     defines.push_back("HDS_SURFACE_CAPTURE");
-    defines.push_back("HDS_CAPTURE_LOCATION " + std::to_string(frame.captureFirst));
+    defines.push_back("HDS_CAPTURE_LOCATION " + std::to_string(frame.CaptureFirst()));
   }
   for (std::string& d : material.VariantDefines(frame.lights)) defines.push_back(std::move(d));
   const GlProgram* program =
@@ -254,14 +260,14 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
 bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
-                    ShadeFormats(*frame.request, frame.aovs, frame.capture), true, error,
+                    ShadeFormats(*frame.request, frame.Aovs(), frame.capture), true, error,
                     frame.capture))
     return false;
   shadeTarget_.Bind();
   const std::vector<bool> written = frame.Written();
   shadeTarget_.DrawOnly(written);  // also after a relight frame, which drew color only
   // The capture is read only where the stencil holds a material slot: it needs no clear.
-  for (int i = 0; i < (frame.capture ? frame.captureFirst : shadeTarget_.ColorCount()); ++i)
+  for (int i = 0; i < (frame.capture ? frame.CaptureFirst() : shadeTarget_.ColorCount()); ++i)
     if (written[i]) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
   shadeTarget_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
@@ -273,7 +279,6 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glStencilMask(0xFF);
   }
-  const glm::vec3 viewForward = -glm::vec3(glm::inverse(frame.viewRotation)[2]);
 
   int primIndex = 0;
   for (const auto& [path, mesh] : index.meshes()) {
@@ -289,10 +294,7 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
           BindMaterial(index, index.MaterialFor(range.materialPath), frame, diag, stats, error);
       if (!program) return false;
       program->SetUniform("uViewProjection", frame.viewProjection);
-      program->SetUniform("uView", frame.viewRotation);
-      program->SetUniform("uEye", glm::vec3(0.0f));
-      program->SetUniform("uViewForward", viewForward);
-      program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+      SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
       program->SetUniform("uCameraAxes", glm::mat3(glm::inverse(frame.viewRotation)));
       program->SetUniform("uModel", glm::mat4(model));
       program->SetUniform("uNormalMatrix", glm::mat3(glm::inverseTranspose(glm::dmat3(model))));
@@ -321,8 +323,7 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
   shadeTarget_.Bind();
   // Color only; the AOVs and the capture stay as drawn. The background stays as cleared by the
   // frame that kept the capture: only kept pixels were written since.
-  shadeTarget_.DrawOnlyFirst(1);
-  const glm::vec3 viewForward = -glm::vec3(glm::inverse(frame.viewRotation)[2]);
+  shadeTarget_.DrawOnly({true});
   const std::map<std::string, PixelRect> rects =
       MaterialRects(index, glm::dmat4(frame.viewProjection), frame.eye, frame.internalWidth,
                     frame.internalHeight);
@@ -347,11 +348,8 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
     material.SetUniforms(*program, frame.lights);
     for (int i = 0; i < kCaptureTargetCount; ++i)
       ImagePass::BindTexture(*program, inputs[i], i,
-                             shadeTarget_.ColorTexture(frame.captureFirst + i));
-    program->SetUniform("uView", frame.viewRotation);
-    program->SetUniform("uEye", glm::vec3(0.0f));
-    program->SetUniform("uViewForward", viewForward);
-    program->SetUniform("uOrthographic", frame.camera.orthographic ? 1 : 0);
+                             shadeTarget_.ColorTexture(frame.CaptureFirst() + i));
+    SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
     glStencilFunc(GL_EQUAL, GLint(slot), 0xFF);
     glScissor(rect->second.x0, rect->second.y0, rect->second.Width(), rect->second.Height());
     image_->Run(*program, shadeTarget_);
@@ -363,15 +361,15 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
 
 bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
   if (!EnsureTarget(resolveTarget_, frame.width, frame.height,
-                    ShadeFormats(*frame.request, frame.aovs), false, error))
+                    ShadeFormats(*frame.request, frame.Aovs()), false, error))
     return false;
   std::vector<std::string> defines;
-  if (frame.aovs) defines.push_back("HDS_AOVS");
+  if (frame.Aovs()) defines.push_back("HDS_AOVS");
   const GlProgram* program =
       shaders_->Get("pass_fullscreen.vert.glsl", "pass_resolve.frag.glsl", defines, error);
   if (!program) return false;
   ImagePass::BindTexture(*program, "uColor", 0, shadeTarget_.ColorTexture(0));
-  if (frame.aovs) {
+  if (frame.Aovs()) {
     ImagePass::BindTexture(*program, "uNormal", 1, shadeTarget_.ColorTexture(1));
     ImagePass::BindTexture(*program, "uPosition", 2, shadeTarget_.ColorTexture(2));
     ImagePass::BindTexture(*program, "uId", 3, shadeTarget_.ColorTexture(3));
@@ -444,7 +442,6 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   frame.aovNormal = request.wantNormal;
   frame.aovPosition = request.wantDepth || request.wantPosition;
   frame.aovId = request.wantId;
-  frame.aovs = frame.aovNormal || frame.aovPosition || frame.aovId;
   frame.edgeSettings = settings.edge;
 
   std::string contextError;
@@ -494,7 +491,6 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
 
   // Relight when only lights changed since the capture was kept; keep one when the stage
   // varies nothing but its lights, so that its later frames can be relit.
-  frame.captureFirst = frame.aovs ? 4 : 1;
   const SurfaceCaptureKey captureKey = {
       frame.internalWidth, frame.internalHeight,      frame.AovTargets(),    request.precision,
       request.edgeMethod,  request.edgeSamples,       frame.viewProjection,  frame.viewRotation,

@@ -11,7 +11,8 @@ namespace hds {
 // the real extension last so OpenImageIO picks the writer from it.
 std::string TemporaryPathBeside(const std::string& path);
 
-// A short random hex string, unique within the process (probe and temporary file names).
+// A short random hex string, unique within the process (probe and temporary file names); unlike
+// std::random_device it cannot throw.
 std::string UniqueSuffix();
 
 }  // namespace hds

@@ -25,9 +25,12 @@ if(HDS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Source folders reach each other as <schemas/...>, <shading/...>, <delegate/...>.
+# Source folders reach each other as <base/...>, <scene/...>, <schemas/...>, <shading/...>,
+# <delegate/...>.
 include_directories(${CMAKE_SOURCE_DIR})
 
+add_subdirectory(base)
+add_subdirectory(scene)
 add_subdirectory(schemas)
 add_subdirectory(shading)
 add_subdirectory(delegate)

@@ -6,7 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "schemas/light.h"
+#include "scene/light_data.h"
 
 namespace hds {
 

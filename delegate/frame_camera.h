@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "delegate/render_index.h"
-#include "schemas/diagnostics.h"
 
 namespace hds {
 

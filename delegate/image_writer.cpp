@@ -17,7 +17,7 @@
 #include <set>
 #include <sstream>
 
-#include "shading/temporary_file.h"
+#include "base/temporary_file.h"
 
 namespace hds {
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/mesh.h"
+#include "scene/mesh_data.h"
 
 namespace hds {
 

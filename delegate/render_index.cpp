@@ -3,8 +3,8 @@
 #include <atomic>
 #include <chrono>
 
+#include "base/interrupt.h"
 #include "delegate/frame_camera.h"
-#include "schemas/interrupt.h"
 #include "schemas/light.h"
 
 namespace hds {

@@ -5,8 +5,8 @@
 #include <new>
 #include <numeric>
 
+#include "base/memory_budget.h"
 #include "delegate/finite_values.h"
-#include "schemas/memory_budget.h"
 #include "shading/light_poses.h"
 
 namespace hds {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "delegate/dirty_bits.h"
 #include "schemas/camera.h"
-#include "schemas/diagnostics.h"
 #include "schemas/light.h"
 #include "schemas/material.h"
 #include "schemas/mesh.h"

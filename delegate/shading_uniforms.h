@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "delegate/gl_program.h"
-#include "schemas/light.h"
+#include "scene/light_data.h"
 #include "shading/glsl_cpp.h"
 #include "shading/reference_shader.h"  // ToShadingLight
 

@@ -2,8 +2,8 @@
 # layers, schema definitions, typed access.
 file(GLOB HDS_SCHEMAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hds_schemas STATIC ${HDS_SCHEMAS_SOURCES})
-target_link_libraries(hds_schemas PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-  pugixml::pugixml PkgConfig::LZ4 PkgConfig::LIBZIP)
+target_link_libraries(hds_schemas PUBLIC hds_scene PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  pugixml::pugixml PkgConfig::LZ4)
 
 # Schema definitions (schemas/*.usda) embedded as strings, read by SchemaRegistry at startup.
 file(GLOB HDS_SCHEMA_USDA_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.usda)

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "schemas/interrupt.h"
+#include "base/interrupt.h"
 #include "schemas/layer_file.h"
 #include "schemas/path_util.h"
 #include "schemas/usda_parser.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
 #include "schemas/stage.h"
 #include "schemas/stage_open.h"

@@ -5,7 +5,7 @@
 
 #include "schemas/fast_compression.h"
 #include "schemas/integer_coding.h"
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 
 namespace hds::crate {
 

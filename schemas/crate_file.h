@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace hds::crate {
 

@@ -6,7 +6,7 @@
 
 #include "schemas/crate_file.h"
 #include "schemas/crate_values.h"
-#include "schemas/mapped_file.h"
+#include "base/mapped_file.h"
 
 namespace hds {
 

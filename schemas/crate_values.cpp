@@ -4,7 +4,7 @@
 #include <cstring>
 #include <set>
 
-#include "schemas/usda_types.h"
+#include "base/usda_types.h"
 
 namespace hds::crate {
 

@@ -11,7 +11,7 @@
 
 #include "schemas/crate_file.h"
 #include "schemas/layer.h"
-#include "schemas/value.h"
+#include "base/value.h"
 
 namespace hds::crate {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "schemas/atomic_file.h"
+#include "base/atomic_file.h"
 #include "schemas/crate_file.h"
 #include "schemas/crate_values.h"
 #include "schemas/fast_compression.h"

@@ -8,8 +8,8 @@
 
 #include "schemas/asset_folders.h"
 #include "schemas/gltf_internal.h"
-#include "schemas/json_depth.h"
-#include "schemas/regular_file.h"
+#include "base/json_depth.h"
+#include "base/regular_file.h"
 
 namespace hds::gltf {
 

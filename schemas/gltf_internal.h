@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "schemas/layer.h"
-#include "schemas/value.h"
+#include "base/value.h"
 
 namespace hds::gltf {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "schemas/gltf_internal.h"
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 
 namespace hds {
 namespace gltf {

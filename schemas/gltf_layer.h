@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
 
 namespace hds {

@@ -12,7 +12,7 @@
 
 #include "schemas/asset_folders.h"
 #include "schemas/gltf_internal.h"
-#include "schemas/regular_file.h"
+#include "base/regular_file.h"
 
 namespace hds::gltf {
 

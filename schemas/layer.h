@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
-#include "schemas/value.h"
+#include "base/diagnostics.h"
+#include "base/value.h"
 
 namespace hds {
 

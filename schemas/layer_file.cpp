@@ -7,10 +7,10 @@
 #include "schemas/crate_writer.h"
 #include "schemas/gltf_layer.h"
 #include "schemas/mtlx_layer.h"
-#include "schemas/regular_file.h"
+#include "base/regular_file.h"
 #include "schemas/usda_parser.h"
 #include "schemas/usda_writer.h"
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 
 namespace hds {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/gltf_layer.h"
 #include "schemas/layer.h"
 

@@ -29,14 +29,6 @@ bool Authored(const Prim& light, const std::string& name) {
 
 }  // namespace
 
-glm::vec3 LightData::Radiance() const { return color * intensity * std::exp2(exposure); }
-
-glm::dvec3 LightData::Direction() const {
-  return glm::normalize(glm::dvec3(worldTransform * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
-}
-
-glm::dvec3 LightData::Position() const { return glm::dvec3(worldTransform[3]); }
-
 bool IsLight(const Prim& prim) {
   return prim.IsA("NonboundableLightBase") || prim.IsA("BoundableLightBase") ||
          prim.IsA("PluginLight");

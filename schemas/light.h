@@ -1,45 +1,15 @@
 #pragma once
-// UsdLux lights (DistantLight, SphereLight, ShapingAPI cone) and StylizedStraightLightAPI.
+// UsdLux lights (DistantLight, SphereLight, ShapingAPI cone) and StylizedStraightLightAPI:
+// reads a light prim into scene/light_data.h.
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 
-#include <glm/glm.hpp>
-
+#include "scene/light_data.h"
 #include "schemas/stage.h"
 
 namespace hds {
-
-enum class LightType { Distant, Sphere, Unsupported };
-
-// StylizedStraightLightAPI (chapter 5.5): the light's local axes are du=+X, dv=+Y, dw=+Z.
-struct StraightLightParams {
-  float amount = 0.0f;  // α in [0, 1]
-  float r1 = 0.3f;
-  float r2 = 0.7f;
-  bool autoOrient = true;
-};
-
-struct LightData {
-  std::string path;
-  LightType type = LightType::Unsupported;
-  glm::vec3 color = glm::vec3(1.0f);
-  float intensity = 1.0f;
-  float exposure = 0.0f;
-  float angle = 0.53f;          // DistantLight inputs:angle (degrees)
-  float radius = 0.5f;          // SphereLight inputs:radius
-  float coneAngle = 90.0f;      // inputs:shaping:cone:angle (degrees); >= 90 means no cone
-  float coneSoftness = 0.0f;    // inputs:shaping:cone:softness
-  bool hasCone = false;         // ShapingAPI cone authored
-  glm::dmat4 worldTransform = glm::dmat4(1.0);
-  std::optional<StraightLightParams> straight;  // present when the API is applied
-
-  // color × intensity × 2^exposure (the only light scaling the stylized model applies).
-  glm::vec3 Radiance() const;
-  // World-space direction the light travels (distant: its local -Z axis).
-  glm::dvec3 Direction() const;
-  glm::dvec3 Position() const;
-};
 
 bool IsLight(const Prim& prim);
 LightData ReadLight(const Prim& light, double time);

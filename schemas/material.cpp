@@ -155,12 +155,6 @@ std::optional<Binding> DirectBinding(const Stage& stage, const Prim& prim, Diagn
 
 }  // namespace
 
-const ShaderNode* MaterialNetwork::Surface() const {
-  auto it = nodes.find(SplitProperty(surfaceShader).first);
-  if (it == nodes.end()) it = nodes.find(surfaceShader);
-  return it == nodes.end() ? nullptr : &it->second;
-}
-
 std::optional<MaterialNetwork> ReadMaterial(const Stage& stage, const std::string& materialPath,
                                             double time, Diagnostics& diag) {
   const Prim* material = stage.GetPrim(materialPath);

@@ -26,7 +26,7 @@
 #include <memory>
 #include <string>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
 
 namespace hds {

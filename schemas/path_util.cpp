@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 
 namespace hds {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/stage.h"
 
 namespace hds {

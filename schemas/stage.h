@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
-#include "schemas/value.h"
+#include "base/value.h"
 
 namespace hds {
 

@@ -11,10 +11,10 @@
 #include <new>
 #include <utility>
 
-#include "schemas/interrupt.h"
-#include "schemas/memory_budget.h"
+#include "base/interrupt.h"
+#include "base/memory_budget.h"
 #include "schemas/usda_scanner.h"
-#include "schemas/usda_types.h"
+#include "base/usda_types.h"
 
 namespace hds {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
 
 namespace hds {

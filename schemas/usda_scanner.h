@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace hds {
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "schemas/atomic_file.h"
-#include "schemas/usda_types.h"
+#include "base/atomic_file.h"
+#include "base/usda_types.h"
 
 namespace hds {
 

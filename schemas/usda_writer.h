@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/layer.h"
 
 namespace hds {

@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/stage.h"
 
 namespace hds {

@@ -15,4 +15,4 @@ add_custom_command(OUTPUT ${HDS_GLSL_EMBED}
   COMMENT "Embedding GLSL sources")
 
 add_library(hds_shading STATIC ${HDS_SHADING_SOURCES} ${HDS_GLSL_EMBED})
-target_link_libraries(hds_shading PUBLIC glm::glm hds_schemas PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(hds_shading PUBLIC hds_scene PRIVATE OpenImageIO::OpenImageIO)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace hds {
 

@@ -3,7 +3,7 @@
 // positions and vertex normals, the edges of its faces and a vertex adjacency. Independent of
 // USD: the caller copies a stage mesh's points / faceVertexCounts / faceVertexIndices in.
 
-#include <schemas/diagnostics.h>
+#include <base/diagnostics.h>
 
 #include <cstdint>
 #include <glm/vec3.hpp>

@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "schemas/light.h"
+#include "scene/light_data.h"
 #include "shading/glsl_cpp.h"
 #include "shading/texture.h"
 #include "shading/toon_material.h"

@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "schemas/json_depth.h"
-#include "schemas/regular_file.h"
+#include "base/json_depth.h"
+#include "base/regular_file.h"
 
 namespace hds {
 namespace {

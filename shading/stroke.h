@@ -18,7 +18,7 @@
 // A bare top-level array of strokes is accepted too. Every missing or ill-typed field is an
 // error naming the stroke index and the field; "mode" defaults to light for the smoothing brush.
 
-#include <schemas/diagnostics.h>
+#include <base/diagnostics.h>
 #include <shading/brushes.h>
 
 #include <glm/vec2.hpp>

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "schemas/diagnostics.h"
-#include "schemas/material.h"
+#include "base/diagnostics.h"
+#include "scene/material_network.h"
 #include "shading/toon_material.h"
 
 namespace hds {

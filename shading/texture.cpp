@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "schemas/interrupt.h"
-#include "schemas/memory_budget.h"
-#include "schemas/regular_file.h"
-#include "schemas/usdz_package.h"
-#include "shading/temporary_file.h"
+#include "base/interrupt.h"
+#include "base/memory_budget.h"
+#include "base/regular_file.h"
+#include "base/temporary_file.h"
+#include "base/usdz_package.h"
 
 namespace hds {
 namespace {

@@ -1,14 +1,14 @@
 #pragma once
 // The stylized materials as plain parameter structs, read from a UsdShade network
-// (schemas/material.h), and their conversion to the shared shader structs (glsl_cpp.h) the GPU
-// uniforms and the CPU reference are filled from.
+// (scene/material_network.h), and their conversion to the shared shader structs (glsl_cpp.h) the
+// GPU uniforms and the CPU reference are filled from.
 
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
-#include "schemas/material.h"
+#include "base/diagnostics.h"
+#include "scene/material_network.h"
 #include "shading/glsl_cpp.h"
 
 namespace hds {

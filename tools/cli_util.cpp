@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <random>
 
-#include "schemas/memory_budget.h"
-#include "shading/temporary_file.h"
+#include "base/memory_budget.h"
+#include "base/temporary_file.h"
 
 namespace hds {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace hds {
 

@@ -10,7 +10,7 @@
 #include "schemas/point_instancer.h"
 #include "schemas/stage.h"
 #include "schemas/stage_open.h"
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 #include "schemas/xformable.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"

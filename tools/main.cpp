@@ -6,7 +6,7 @@
 #include <cstring>
 #include <exception>
 
-#include "schemas/interrupt.h"
+#include "base/interrupt.h"
 #include "tools/commands.h"
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "delegate/scene_delegate.h"
 #include "schemas/camera.h"
-#include "schemas/interrupt.h"
+#include "base/interrupt.h"
 #include "schemas/layer_file.h"
 #include "schemas/light.h"
 #include "schemas/material.h"

@@ -17,7 +17,7 @@
 #include "delegate/image_writer.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
-#include "shading/temporary_file.h"
+#include "base/temporary_file.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/output_targets.h"

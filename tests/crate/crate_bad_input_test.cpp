@@ -9,7 +9,7 @@
 
 #include "schemas/crate_reader.h"
 #include "schemas/crate_writer.h"
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 #include "schemas/usda_parser.h"
 
 using namespace hds;

@@ -11,7 +11,7 @@
 #include "schemas/crate_reader.h"
 #include "schemas/crate_writer.h"
 #include "schemas/usda_parser.h"
-#include "schemas/usda_types.h"
+#include "base/usda_types.h"
 #include "tests/parser/layer_compare.h"
 
 namespace fs = std::filesystem;

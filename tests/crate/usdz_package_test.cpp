@@ -2,7 +2,7 @@
 // (anchored, search and @pkg.usdz[path]@ paths, nested packages), textures are read from
 // inside the package, and broken packages give one clear error.
 
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 
 #include <gtest/gtest.h>
 

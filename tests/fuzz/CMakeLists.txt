@@ -9,26 +9,26 @@ if(HDS_FUZZ)
   endif()
   set(HDS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                      -fno-omit-frame-pointer)
-  # What every target needs from schemas/ besides its own format: diagnostics, values, the
+  # What every target needs from base/ and schemas/ besides its own format: diagnostics, values, the
   # layer, and the guards every reader goes through (interrupts, memory budget, regular files,
   # atomic writes). Each target compiles its sources itself, with the fuzzer's flags.
   set(HDS_FUZZ_SUPPORT_SOURCES
-    ${CMAKE_SOURCE_DIR}/schemas/diagnostics.cpp ${CMAKE_SOURCE_DIR}/schemas/value.cpp
-    ${CMAKE_SOURCE_DIR}/schemas/layer.cpp ${CMAKE_SOURCE_DIR}/schemas/usda_types.cpp
-    ${CMAKE_SOURCE_DIR}/schemas/interrupt.cpp ${CMAKE_SOURCE_DIR}/schemas/memory_budget.cpp
-    ${CMAKE_SOURCE_DIR}/schemas/regular_file.cpp ${CMAKE_SOURCE_DIR}/schemas/atomic_file.cpp
+    ${CMAKE_SOURCE_DIR}/base/diagnostics.cpp ${CMAKE_SOURCE_DIR}/base/value.cpp
+    ${CMAKE_SOURCE_DIR}/schemas/layer.cpp ${CMAKE_SOURCE_DIR}/base/usda_types.cpp
+    ${CMAKE_SOURCE_DIR}/base/interrupt.cpp ${CMAKE_SOURCE_DIR}/base/memory_budget.cpp
+    ${CMAKE_SOURCE_DIR}/base/regular_file.cpp ${CMAKE_SOURCE_DIR}/base/atomic_file.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_memory_budget.cpp)
   set(HDS_USDA_SOURCES
     ${CMAKE_SOURCE_DIR}/schemas/usda_parser.cpp ${CMAKE_SOURCE_DIR}/schemas/usda_writer.cpp)
   file(GLOB HDS_GLTF_SOURCES ${CMAKE_SOURCE_DIR}/schemas/gltf_*.cpp)
   list(APPEND HDS_GLTF_SOURCES
-    ${CMAKE_SOURCE_DIR}/schemas/json_depth.cpp ${CMAKE_SOURCE_DIR}/schemas/asset_folders.cpp)
+    ${CMAKE_SOURCE_DIR}/base/json_depth.cpp ${CMAKE_SOURCE_DIR}/schemas/asset_folders.cpp)
   # Binary USD: the crate reader (and writer), and usdz opening (which reads every format).
   set(HDS_CRATE_SOURCES
     ${CMAKE_SOURCE_DIR}/schemas/crate_file.cpp ${CMAKE_SOURCE_DIR}/schemas/crate_values.cpp
     ${CMAKE_SOURCE_DIR}/schemas/crate_reader.cpp ${CMAKE_SOURCE_DIR}/schemas/crate_writer.cpp
     ${CMAKE_SOURCE_DIR}/schemas/fast_compression.cpp ${CMAKE_SOURCE_DIR}/schemas/integer_coding.cpp
-    ${CMAKE_SOURCE_DIR}/schemas/mapped_file.cpp)
+    ${CMAKE_SOURCE_DIR}/base/mapped_file.cpp)
 
   add_executable(fuzz_usda fuzz_usda.cpp ${CMAKE_SOURCE_DIR}/tests/parser/layer_compare.cpp
     ${HDS_USDA_SOURCES} ${HDS_FUZZ_SUPPORT_SOURCES})
@@ -42,7 +42,7 @@ if(HDS_FUZZ)
 
   add_executable(fuzz_usdz fuzz_usdz.cpp ${HDS_CRATE_SOURCES} ${HDS_GLTF_SOURCES}
     ${HDS_USDA_SOURCES} ${HDS_FUZZ_SUPPORT_SOURCES}
-    ${CMAKE_SOURCE_DIR}/schemas/usdz_package.cpp ${CMAKE_SOURCE_DIR}/schemas/layer_file.cpp
+    ${CMAKE_SOURCE_DIR}/base/usdz_package.cpp ${CMAKE_SOURCE_DIR}/schemas/layer_file.cpp
     ${CMAKE_SOURCE_DIR}/schemas/mtlx_layer.cpp)
   target_link_libraries(fuzz_usdz PRIVATE glm::glm TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
     PkgConfig::LZ4 PkgConfig::LIBZIP pugixml::pugixml)

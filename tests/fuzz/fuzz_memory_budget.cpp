@@ -6,7 +6,7 @@
 
 #include <cstddef>
 
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   hds::SetMemoryBudgetBytes(size_t(512) << 20);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "schemas/layer_file.h"
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = [] {

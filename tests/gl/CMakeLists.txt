@@ -16,7 +16,7 @@ hds_add_test(gl_context_tests
 # frame-spec tests, which need none of them, have their own binary.
 hds_add_test(gl_output_tests
   SOURCES image_writer_test.cpp ${CMAKE_SOURCE_DIR}/delegate/image_writer.cpp
-          ${CMAKE_SOURCE_DIR}/shading/temporary_file.cpp
+          ${CMAKE_SOURCE_DIR}/base/temporary_file.cpp
   LIBS OpenImageIO::OpenImageIO
   LABELS gl)
 

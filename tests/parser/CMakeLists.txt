@@ -7,8 +7,8 @@ hds_add_test(test_usda_roundtrip SOURCES test_usda_roundtrip.cpp layer_compare.c
 # The parser's sources alone, for measuring and fuzzing it before the rest of hds_schemas links.
 set(HDS_USDA_SOURCES
   ${CMAKE_SOURCE_DIR}/schemas/usda_parser.cpp ${CMAKE_SOURCE_DIR}/schemas/usda_writer.cpp
-  ${CMAKE_SOURCE_DIR}/schemas/usda_types.cpp ${CMAKE_SOURCE_DIR}/schemas/value.cpp
-  ${CMAKE_SOURCE_DIR}/schemas/layer.cpp ${CMAKE_SOURCE_DIR}/schemas/diagnostics.cpp)
+  ${CMAKE_SOURCE_DIR}/base/usda_types.cpp ${CMAKE_SOURCE_DIR}/base/value.cpp
+  ${CMAKE_SOURCE_DIR}/schemas/layer.cpp ${CMAKE_SOURCE_DIR}/base/diagnostics.cpp)
 add_library(hds_usda_local STATIC EXCLUDE_FROM_ALL ${HDS_USDA_SOURCES})
 target_link_libraries(hds_usda_local PUBLIC glm::glm)
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "schemas/camera.h"
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 #include "schemas/light.h"
 #include "schemas/material.h"
 #include "schemas/mesh.h"

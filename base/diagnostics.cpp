@@ -1,4 +1,4 @@
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
-#include "schemas/value.h"
+#include "base/value.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "schemas/usda_types.h"
+#include "base/usda_types.h"
 
 namespace hds {
 

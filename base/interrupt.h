@@ -2,7 +2,7 @@
 // SIGINT and SIGTERM. The handlers (installed first thing in main) only record the signal; the
 // long loops (parsing, composition, mesh sync, texture reads, frames) poll it and stop by
 // throwing Interrupted, which the tool catches at the top (exit 130, one message). Nothing is
-// written on the way out: outputs only ever appear whole (shading/temporary_file.h).
+// written on the way out: outputs only ever appear whole (base/temporary_file.h).
 
 namespace hds {
 

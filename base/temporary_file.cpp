@@ -1,4 +1,4 @@
-#include "shading/temporary_file.h"
+#include "base/temporary_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

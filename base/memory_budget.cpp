@@ -1,4 +1,4 @@
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 
 #include <atomic>
 #include <cmath>

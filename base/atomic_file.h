@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "schemas/diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace hds {
 

@@ -1,4 +1,4 @@
-#include "schemas/json_depth.h"
+#include "base/json_depth.h"
 
 namespace hds {
 

@@ -1,4 +1,4 @@
-#include "schemas/usda_types.h"
+#include "base/usda_types.h"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "schemas/usdz_package.h"
+#include "base/usdz_package.h"
 
 #include <zip.h>
 
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "schemas/memory_budget.h"
+#include "base/memory_budget.h"
 
 namespace hds {
 

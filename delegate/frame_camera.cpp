@@ -25,9 +25,9 @@ FrameCamera FromCameraData(const CameraData& data, double aspect, WindowPolicy p
 }
 
 // A camera on the stage's front axis (+Z for Y-up, -Y for Z-up) fitting the bounds' sphere.
-FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
+FrameCamera FrameBounds(const RenderIndex& index, double aspect) {
   glm::dvec3 lo, hi;
-  if (!delegate.ComputeStageBounds(&lo, &hi)) {
+  if (!index.ComputeBounds(&lo, &hi)) {
     lo = glm::dvec3(-1.0);
     hi = glm::dvec3(1.0);
   }
@@ -37,7 +37,7 @@ FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
   const float fitFov =
       aspect < 1.0 ? 2.0f * std::atan(std::tan(fovY * 0.5f) * float(aspect)) : fovY;
   const float distance = radius / std::sin(fitFov * 0.5f) * 1.05f;
-  const bool zUp = delegate.stage().upAxis() == 'Z';
+  const bool zUp = index.upAxis() == 'Z';
   const glm::vec3 front = zUp ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, 1);
   const glm::vec3 up = zUp ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
   FrameCamera c;
@@ -51,59 +51,51 @@ FrameCamera FrameBounds(SceneDelegate& delegate, double aspect) {
 
 }  // namespace
 
-bool ChooseFrameCamera(const RenderIndex& index, SceneDelegate& delegate,
-                       const std::string& requestedPath, double aspect, WindowPolicy policy,
-                       FrameCamera* camera, Diagnostics& diag) {
+bool ChooseFrameCamera(const RenderIndex& index, const std::string& requestedPath, double aspect,
+                       WindowPolicy policy, FrameCamera* camera, Diagnostics& diag) {
   const auto& cameras = index.cameras();
   if (!requestedPath.empty()) {
     auto it = cameras.find(requestedPath);
     if (it == cameras.end()) {
       // Name what the path is, so a typo and a wrong prim read differently; the location is
       // the prim's when there is one, else the stage's root layer.
-      const Prim* prim = delegate.stage().GetPrim(requestedPath);
       SourceLocation where;
-      where.file = delegate.stage().rootLayer().identifier;
-      std::string what = "no prim of the stage";
-      if (prim) {
-        where = prim->where();
-        where.prim = requestedPath;
-        what = "a " + (prim->typeName().empty() ? std::string("typeless prim") : prim->typeName()) +
-               ", not a Camera";
-      }
+      std::string what = index.DescribePrim(requestedPath, &where);
+      if (!where.prim.empty()) what += ", not a Camera";
       diag.Error(where, "camera '" + requestedPath + "' is " + what +
                             (cameras.empty() ? " (the stage has no cameras)"
                                              : " (first camera: " + cameras.begin()->first + ")"));
       return false;
     }
-    if (const std::string bad = FirstNonFinite(it->second); !bad.empty()) {
+    if (const std::string bad = FirstNonFinite(it->second.data()); !bad.empty()) {
       diag.Error(
           {}, "camera '" + requestedPath + "' cannot be used: its " + bad + " is NaN or infinite");
       return false;
     }
-    *camera = FromCameraData(it->second, aspect, policy);
+    *camera = FromCameraData(it->second.data(), aspect, policy);
     return true;
   }
   // Cameras with NaN or infinite values were reported at sync and are passed over.
   auto usable = [&](const std::string& path) {
     auto it = cameras.find(path);
-    return it != cameras.end() && FirstNonFinite(it->second).empty();
+    return it != cameras.end() && FirstNonFinite(it->second.data()).empty();
   };
   if (index.settings() && !index.settings()->cameraPath.empty()) {
     auto it = cameras.find(index.settings()->cameraPath);
     if (usable(index.settings()->cameraPath)) {
-      *camera = FromCameraData(it->second, aspect, policy);
+      *camera = FromCameraData(it->second.data(), aspect, policy);
       return true;
     }
     diag.Warning({}, "render settings camera '" + index.settings()->cameraPath +
                          (it == cameras.end() ? "' is not a camera" : "' cannot be used") +
                          "; using another");
   }
-  for (const auto& [path, data] : cameras) {
+  for (const auto& [path, prim] : cameras) {
     if (!usable(path)) continue;
-    *camera = FromCameraData(data, aspect, policy);
+    *camera = FromCameraData(prim.data(), aspect, policy);
     return true;
   }
-  *camera = FrameBounds(delegate, aspect);
+  *camera = FrameBounds(index, aspect);
   return true;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The camera a frame is seen through: the requested camera, else the render settings'
-// camera, else the first camera of the stage, else one that frames the stage's bounds.
+// camera, else the first camera of the stage, else one that frames the drawn meshes' bounds.
 
 #include <glm/glm.hpp>
 #include <string>
@@ -28,8 +28,7 @@ constexpr int kMaxClipPlanes = 8;
 
 // False (with an error naming the path) when `requestedPath` is not a camera of the stage.
 // `policy` conforms the camera's aperture to `aspect` (the framing camera fits the bounds).
-bool ChooseFrameCamera(const RenderIndex& index, SceneDelegate& delegate,
-                       const std::string& requestedPath, double aspect, WindowPolicy policy,
-                       FrameCamera* camera, Diagnostics& diag);
+bool ChooseFrameCamera(const RenderIndex& index, const std::string& requestedPath, double aspect,
+                       WindowPolicy policy, FrameCamera* camera, Diagnostics& diag);
 
 }  // namespace hds

@@ -9,8 +9,8 @@
 
 #include "delegate/default_lights.h"
 #include "delegate/finite_values.h"
+#include "delegate/material_prim.h"
 #include "delegate/shading_uniforms.h"
-#include "delegate/sprim_material.h"
 
 namespace hds {
 
@@ -523,9 +523,8 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
   return true;
 }
 
-bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
-                            const RenderRequest& request, FrameStats& stats, RenderResult* result,
-                            Diagnostics& diag) {
+bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& request,
+                            FrameStats& stats, RenderResult* result, Diagnostics& diag) {
   using Clock = std::chrono::steady_clock;
   FrameSetup frame;
   frame.request = &request;
@@ -554,8 +553,8 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   stats.AddTime("upload", FinishAndMeasure(start));
 
   const double aspect = double(frame.width) / double(frame.height) / settings.pixelAspectRatio;
-  if (!ChooseFrameCamera(index, delegate, request.cameraPath, aspect, request.windowPolicy,
-                         &frame.camera, diag))
+  if (!ChooseFrameCamera(index, request.cameraPath, aspect, request.windowPolicy, &frame.camera,
+                         diag))
     return false;
   frame.eye = glm::dvec3(glm::inverse(glm::dmat4(frame.camera.view))[3]);
   // The view without its translation, applied to eye-relative positions.
@@ -570,7 +569,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   if (stats.defaultLights)
     for (LightData& light : DefaultCameraLights(glm::inverse(glm::dmat4(frame.camera.view))))
       lights.emplace_back(light.path, std::move(light));
-  lights.insert(lights.end(), index.lights().begin(), index.lights().end());
+  for (const auto& [path, light] : index.lights()) lights.emplace_back(path, light.data());
   for (const auto& [path, light] : lights) {
     if (int(frame.lights.size()) == kMaxLights) {
       diag.Warning({}, "more than " + std::to_string(kMaxLights) + " lights; '" + path +

@@ -36,8 +36,8 @@ class RenderDelegate {
 
   // Renders `index` (already synced for the frame's time) into `result`. False, with errors in
   // `diag`, when a requested camera does not exist or a shader cannot be built.
-  bool Render(const RenderIndex& index, SceneDelegate& delegate, const RenderRequest& request,
-              FrameStats& stats, RenderResult* result, Diagnostics& diag);
+  bool Render(const RenderIndex& index, const RenderRequest& request, FrameStats& stats,
+              RenderResult* result, Diagnostics& diag);
 
  private:
   RenderDelegate() = default;

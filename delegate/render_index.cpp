@@ -33,10 +33,10 @@ void RenderIndex::Populate() {
         meshes_[entry.path] = std::make_unique<MeshPrim>(entry.path);
         break;
       case PrimKind::Camera:
-        cameras_[entry.path] = CameraData{};
+        cameras_.emplace(entry.path, CameraPrim(entry.path));
         break;
       case PrimKind::Light:
-        lights_[entry.path] = LightData{};
+        lights_.emplace(entry.path, LightPrim(entry.path));
         break;
       case PrimKind::Material:
         materials_[entry.path] = std::make_unique<MaterialPrim>(entry.path);
@@ -44,12 +44,10 @@ void RenderIndex::Populate() {
     }
   }
   // Render settings vary over time only when one of their attributes is sampled.
-  if (std::optional<RenderSettingsData> s = delegate_.GetRenderSettings()) {
-    if (const Prim* p = delegate_.stage().GetPrim(s->path))
-      for (const auto& [name, attr] : p->attributes())
-        if (attr.IsTimeVarying()) settingsTimeVarying_ = true;
-  }
+  if (std::optional<RenderSettingsData> s = delegate_.GetRenderSettings())
+    settingsTimeVarying_ = delegate_.AreRenderSettingsTimeVarying(s->path);
   if (settingsTimeVarying_) onlyLightsVary_ = false;
+  upAxis_ = delegate_.GetUpAxis();
 }
 
 void RenderIndex::SetTime(double time) {
@@ -71,31 +69,24 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
     if (bits) {
       material->Sync(delegate_, &bits);
       tracker_.Clean(path, Dirty::AllDirty);
+      stats.syncedPrims.push_back(path);
       surfaceVersion_ = NewSurfaceVersion();
     }
   }
   for (auto& [path, camera] : cameras_) {
-    if (tracker_.GetDirty(path)) {
-      camera = delegate_.GetCamera(path);
-      if (camera.clippingPlanes.size() > size_t(kMaxClipPlanes) &&
-          clipPlanesReported_.insert(path).second) {
-        const Prim* prim = delegate_.stage().GetPrim(path);
-        SourceLocation where = prim ? prim->where() : SourceLocation{};
-        where.prim = path;
-        delegate_.diagnostics().Warning(
-            where, "camera has " + std::to_string(camera.clippingPlanes.size()) +
-                       " clippingPlanes; only the first " + std::to_string(kMaxClipPlanes) +
-                       " clip (GL's guaranteed gl_ClipDistance count)");
-      }
-      tracker_.Clean(path, Dirty::AllDirty);
-      surfaceVersion_ = NewSurfaceVersion();
-    }
+    DirtyBits bits = tracker_.GetDirty(path);
+    if (!bits) continue;
+    camera.Sync(delegate_, &bits);
+    tracker_.Clean(path, Dirty::AllDirty);
+    stats.syncedPrims.push_back(path);
+    surfaceVersion_ = NewSurfaceVersion();
   }
   for (auto& [path, light] : lights_) {
-    if (tracker_.GetDirty(path)) {
-      light = delegate_.GetLight(path);
-      tracker_.Clean(path, Dirty::AllDirty);
-    }
+    DirtyBits bits = tracker_.GetDirty(path);
+    if (!bits) continue;
+    light.Sync(delegate_, &bits);
+    tracker_.Clean(path, Dirty::AllDirty);
+    stats.syncedPrims.push_back(path);
   }
   const int level = levelOverride >= 0 ? levelOverride
                     : settings_        ? settings_->subdivisionLevel
@@ -105,6 +96,7 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   for (auto& [path, mesh] : meshes_) {
     ThrowIfInterrupted();  // refining thousands of meshes takes long: act on a signal within it
     DirtyBits bits = tracker_.GetDirty(path);
+    if (bits) stats.syncedPrims.push_back(path);
     const bool wasValid = mesh->IsValid();
     // A changed level is a topology change, whatever the tracker says.
     mesh->Sync(delegate_, level, &bits, stats, limitTessellation_);
@@ -127,6 +119,36 @@ void RenderIndex::SetLimitTessellation(int rate) {
 const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {
   auto it = materials_.find(path);
   return it == materials_.end() ? *fallbackMaterial_ : *it->second;
+}
+
+bool RenderIndex::MarkEdited(const std::string& primPath, const std::string& attribute) {
+  bool any = false;
+  if (settings_ && settings_->path == primPath) {
+    settingsSynced_ = false;
+    any = true;
+  }
+  for (const auto& [path, bits] : delegate_.EditedPrims(primPath, attribute)) {
+    const bool tracked = meshes_.count(path) || cameras_.count(path) || lights_.count(path) ||
+                         materials_.count(path);
+    if (!tracked) continue;
+    tracker_.MarkDirty(path, bits);
+    any = true;
+  }
+  return any;
+}
+
+bool RenderIndex::ComputeBounds(glm::dvec3* lo, glm::dvec3* hi) const {
+  *lo = glm::dvec3(1e300);
+  *hi = glm::dvec3(-1e300);
+  bool any = false;
+  for (const auto& [path, mesh] : meshes_)
+    if (mesh->IsValid() && mesh->IsVisible()) any = mesh->AddWorldBounds(lo, hi) || any;
+  return any;
+}
+
+std::string RenderIndex::DescribePrim(const std::string& path, SourceLocation* where) const {
+  *where = delegate_.PrimLocation(path);
+  return delegate_.DescribePrim(path);
 }
 
 }  // namespace hds

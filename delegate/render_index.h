@@ -5,18 +5,17 @@
 
 #include <map>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "delegate/camera_prim.h"
 #include "delegate/change_tracker.h"
+#include "delegate/light_prim.h"
+#include "delegate/material_prim.h"
+#include "delegate/mesh_prim.h"
 #include "delegate/render_stats.h"
-#include "delegate/rprim_mesh.h"
 #include "delegate/scene_delegate.h"
-#include "delegate/sprim_material.h"
-#include "schemas/camera.h"
-#include "schemas/light.h"
-#include "schemas/render_settings.h"
+#include "scene/render_settings_data.h"
 
 namespace hds {
 
@@ -29,8 +28,12 @@ class RenderIndex {
   // Moves to `time`: marks only the time-varying bits of each prim dirty.
   void SetTime(double time);
   // Syncs every dirty prim; `levelOverride` >= 0 replaces the settings' subdivision level.
-  // Records its time as the "sync" phase of `stats`.
+  // Records its time as the "sync" phase of `stats`, and the prims it synced.
   void Sync(int levelOverride, FrameStats& stats);
+  // After a session edit of `attribute` on `primPath` (Stage::SetValue): marks the bits of
+  // exactly the prims it changes (SceneDelegate::EditedPrims). False when it changes nothing
+  // this index draws.
+  bool MarkEdited(const std::string& primPath, const std::string& attribute);
   // N > 0: meshes drawn by patch/limit evaluation at tessellation rate N instead of uniform
   // levels (RefinerInput::limitTessellation; `bench accuracy`). 0, the default: uniform.
   void SetLimitTessellation(int rate);
@@ -44,21 +47,28 @@ class RenderIndex {
   bool OnlyLightsVaryOverTime() const { return onlyLightsVary_; }
   // Meshes are handed out mutable to the render delegate, which fills their GPU buffers.
   const std::map<std::string, std::unique_ptr<MeshPrim>>& meshes() const { return meshes_; }
-  const std::map<std::string, CameraData>& cameras() const { return cameras_; }
-  const std::map<std::string, LightData>& lights() const { return lights_; }
+  const std::map<std::string, CameraPrim>& cameras() const { return cameras_; }
+  const std::map<std::string, LightPrim>& lights() const { return lights_; }
   const std::map<std::string, std::unique_ptr<MaterialPrim>>& materials() const {
     return materials_;
   }
   const std::optional<RenderSettingsData>& settings() const { return settings_; }
   // A material by path, or the toon fallback for "" and for unknown paths.
   const MaterialPrim& MaterialFor(const std::string& path) const;
+  // World-space bounds of the drawn meshes' control points (framing without a camera); false
+  // when nothing is drawn.
+  bool ComputeBounds(glm::dvec3* lo, glm::dvec3* hi) const;
+  char upAxis() const { return upAxis_; }  // 'Y' or 'Z'
+  // What `path` is, for an error about a camera that is not one (SceneDelegate::DescribePrim),
+  // and where it is authored.
+  std::string DescribePrim(const std::string& path, SourceLocation* where) const;
 
  private:
   SceneDelegate& delegate_;
   ChangeTracker tracker_;
   std::map<std::string, std::unique_ptr<MeshPrim>> meshes_;
-  std::map<std::string, CameraData> cameras_;
-  std::map<std::string, LightData> lights_;
+  std::map<std::string, CameraPrim> cameras_;
+  std::map<std::string, LightPrim> lights_;
   std::map<std::string, std::unique_ptr<MaterialPrim>> materials_;
   std::unique_ptr<MaterialPrim> fallbackMaterial_;
   std::optional<RenderSettingsData> settings_;
@@ -68,7 +78,7 @@ class RenderIndex {
   uint64_t surfaceVersion_ = 0;
   int syncedLevel_ = -1;
   bool onlyLightsVary_ = true;
-  std::set<std::string> clipPlanesReported_;  // cameras warned about too many clippingPlanes
+  char upAxis_ = 'Y';
 };
 
 }  // namespace hds

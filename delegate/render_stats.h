@@ -21,6 +21,7 @@ inline double ProcessCpuMs() {
 struct FrameStats {
   double frame = 0.0;
   std::vector<std::string> passes;           // names in execution order
+  std::vector<std::string> syncedPrims;      // prims whose Sync ran (they had dirty bits)
   std::vector<std::string> refinedMeshes;    // topology refinement ran
   std::vector<std::string> evaluatedMeshes;  // points or primvars re-evaluated
   size_t uploadedBytes = 0;

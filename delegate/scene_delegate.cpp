@@ -13,8 +13,6 @@ namespace hds {
 
 namespace {
 
-bool IsDrawnGprim(const Prim& prim) { return prim.IsA("Mesh") || IsImplicitShape(prim); }
-
 // Prim types a renderer meets in real files that this one does not draw.
 bool IsUndrawnGeometry(const Prim& prim) {
   static const char* kTypes[] = {"Points", "BasisCurves",   "NurbsCurves", "NurbsPatch",
@@ -35,6 +33,13 @@ bool AnyAttributeVaries(const Prim& prim, std::initializer_list<const char*> nam
     const Attribute* a = prim.GetAttribute(name);
     if (a && !a->isFallback && a->IsTimeVarying()) return true;
   }
+  return false;
+}
+
+// Any attribute of the prim's own but its transform's varies over time.
+bool ParamsVary(const Prim& prim) {
+  for (const auto& [name, attr] : prim.attributes())
+    if (name.rfind("xformOp", 0) != 0 && attr.IsTimeVarying()) return true;
   return false;
 }
 
@@ -291,37 +296,40 @@ DirtyBits SceneDelegate::TimeVaryingBits(const std::string& path) const {
   if (!prim) return Dirty::Clean;
   DirtyBits bits = Dirty::Clean;
   if (IsDrawnGprim(*prim)) {
-    if (IsTransformTimeVarying(*prim)) bits |= Dirty::Transform;
+    if (IsTransformTimeVarying(*prim)) bits |= MeshDirty::Transform;
     if (const_cast<SceneDelegate*>(this)->IsInstanced(path) && InstancingVaries())
-      bits |= Dirty::Transform | Dirty::Visibility;
-    if (AnyAttributeVaries(*prim, {"visibility"})) bits |= Dirty::Visibility;
+      bits |= MeshDirty::Transform | MeshDirty::Visibility;
+    if (AnyAttributeVaries(*prim, {"visibility"})) bits |= MeshDirty::Visibility;
     if (prim->IsA("Mesh")) {
-      if (IsTopologyTimeVarying(*prim)) bits |= Dirty::Topology | Dirty::Points | Dirty::Primvar;
-      if (ArePointsTimeVarying(*prim)) bits |= Dirty::Points;
-      if (AnyAttributeVaries(*prim, {"normals"})) bits |= Dirty::Primvar;
+      if (IsTopologyTimeVarying(*prim))
+        bits |= MeshDirty::Topology | MeshDirty::Points | MeshDirty::Primvar;
+      if (ArePointsTimeVarying(*prim)) bits |= MeshDirty::Points;
+      if (AnyAttributeVaries(*prim, {"normals"})) bits |= MeshDirty::Primvar;
       for (const std::string& name : PrimvarNames(*prim)) {
         std::optional<Primvar> pv = ReadPrimvar(*prim, name, 0.0);
-        if (pv && pv->timeVarying) bits |= Dirty::Primvar;
+        if (pv && pv->timeVarying) bits |= MeshDirty::Primvar;
       }
       // Light-driven poses are re-blended whenever their light or the mesh moves.
       if (const Relationship* rel = prim->GetRelationship("stylized:poseLight")) {
         for (const std::string& target : rel->targets) {
           const Prim* light = Find(target);
           if ((light && IsLightTimeVarying(*light)) || IsTransformTimeVarying(*prim))
-            bits |= Dirty::Primvar;
+            bits |= MeshDirty::Primvar;
         }
       }
     } else if (AnyAttributeVaries(*prim, {"radius", "size", "height", "axis"})) {
-      bits |= Dirty::Points;
+      bits |= MeshDirty::Points;
     }
   } else if (prim->IsA("Camera")) {
-    if (IsCameraTimeVarying(*prim)) bits |= Dirty::Params;
+    if (IsTransformTimeVarying(*prim)) bits |= CameraDirty::Transform;
+    if (ParamsVary(*prim)) bits |= CameraDirty::Params;
   } else if (IsLight(*prim)) {
-    if (IsLightTimeVarying(*prim)) bits |= Dirty::Params;
+    if (IsTransformTimeVarying(*prim)) bits |= LightDirty::Transform;
+    if (ParamsVary(*prim)) bits |= LightDirty::Params;
   } else if (prim->IsA("Material")) {
     Diagnostics quiet;
     std::optional<MaterialNetwork> net = ReadMaterial(stage_, path, 0.0, quiet);
-    if (net && net->timeVarying) bits |= Dirty::Params;
+    if (net && net->timeVarying) bits |= MaterialDirty::Params;
   }
   return bits;
 }
@@ -490,43 +498,31 @@ std::optional<RenderSettingsData> SceneDelegate::GetRenderSettings() {
   return ReadRenderSettings(stage_, time_);
 }
 
-bool SceneDelegate::ComputeStageBounds(glm::dvec3* lo, glm::dvec3* hi) {
-  bool any = false;
-  *lo = glm::dvec3(1e300);
-  *hi = glm::dvec3(-1e300);
-  auto add = [&](const glm::dmat4& world, const std::vector<glm::vec3>& points) {
-    for (const glm::vec3& p : points) {
-      const glm::dvec3 w = glm::dvec3(world * glm::dvec4(glm::dvec3(p), 1.0));
-      if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
-      *lo = glm::min(*lo, w);
-      *hi = glm::max(*hi, w);
-      any = true;
-    }
-  };
-  const auto& instanced = Instances();
-  const std::vector<const Prim*> prims = TraversalWithPrototypes();
-  for (const Prim* prim : prims) {
-    if (!IsDrawnGprim(*prim)) continue;
-    if (auto it = instanced.find(prim->path()); it != instanced.end()) {
-      // The points' box in each instance: exact enough for framing, cheap for thousands.
-      glm::vec3 plo(1e30f), phi(-1e30f);
-      for (const glm::vec3& p : GetPoints(prim->path()))
-        plo = glm::min(plo, p), phi = glm::max(phi, p);
-      if (plo.x > phi.x) continue;
-      std::vector<glm::vec3> corners;
-      for (int c = 0; c < 8; ++c)
-        corners.emplace_back(c & 1 ? phi.x : plo.x, c & 2 ? phi.y : plo.y, c & 4 ? phi.z : plo.z);
-      for (const MeshInstance& inst : it->second) add(inst.world, corners);
-      continue;
-    }
-    if (!IsPopulated(*prim) || !IsVisible(*prim, time_)) continue;
-    // Non-finite transforms and points (reported by GetTransform and GetPoints) are left
-    // out, so that one broken mesh does not make the framing NaN for all the others.
-    const glm::dmat4 world = ComputeWorldTransform(*prim, time_);
-    if (!FirstNonFinite(world).empty()) continue;
-    add(world, GetPoints(prim->path()));
+SourceLocation SceneDelegate::PrimLocation(const std::string& path) const {
+  const Prim* prim = Find(path);
+  SourceLocation where;
+  if (!prim) {
+    where.file = stage_.rootLayer().identifier;
+    return where;
   }
-  return any;
+  where = prim->where();
+  where.prim = path;
+  return where;
+}
+
+std::string SceneDelegate::DescribePrim(const std::string& path) const {
+  const Prim* prim = Find(path);
+  if (!prim) return "no prim of the stage";
+  return "a " + (prim->typeName().empty() ? std::string("typeless prim") : prim->typeName());
+}
+
+char SceneDelegate::GetUpAxis() const { return stage_.upAxis(); }
+
+bool SceneDelegate::AreRenderSettingsTimeVarying(const std::string& path) const {
+  if (const Prim* p = Find(path))
+    for (const auto& [name, attr] : p->attributes())
+      if (attr.IsTimeVarying()) return true;
+  return false;
 }
 
 }  // namespace hds

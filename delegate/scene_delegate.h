@@ -56,8 +56,25 @@ class SceneDelegate {
 
   void SetTime(double time) { time_ = time; }
   double time() const { return time_; }
-  const Stage& stage() const { return stage_; }
   Diagnostics& diagnostics() { return diag_; }
+
+  // Where `path` is authored (file, line and the path), for diagnostics about the prim; the
+  // root layer when there is no such prim.
+  SourceLocation PrimLocation(const std::string& path) const;
+  // What `path` is, for an error about a prim that was asked for as a camera and is not one:
+  // "a Mesh", "a typeless prim", "no prim of the stage".
+  std::string DescribePrim(const std::string& path) const;
+  // The stage's up axis, 'Y' or 'Z' (framing a stage without a camera).
+  char GetUpAxis() const;
+  // Any attribute of the render settings prim at `path` is time-sampled.
+  bool AreRenderSettingsTimeVarying(const std::string& path) const;
+
+  // The populated prims an edit of `attribute` on `primPath` (already applied to the stage,
+  // Stage::SetValue) changes, with the dirty bits of each: the gprim's own bits, transforms
+  // and visibility of everything beneath, a light's params and the poses it drives, the
+  // material holding an edited shader, the instances of an edited instancer or prototype.
+  std::vector<std::pair<std::string, DirtyBits>> EditedPrims(const std::string& primPath,
+                                                             const std::string& attribute);
 
   // The bits of `path` whose data varies over the stage's time range.
   DirtyBits TimeVaryingBits(const std::string& path) const;
@@ -100,9 +117,6 @@ class SceneDelegate {
   // transforms are reported and left out.
   bool IsInstanced(const std::string& path);
   std::vector<MeshInstance> GetInstances(const std::string& path);
-
-  // World-space bounds of every drawn gprim at the current time (for framing without a camera).
-  bool ComputeStageBounds(glm::dvec3* lo, glm::dvec3* hi);
 
  private:
   const Prim* Find(const std::string& path) const;

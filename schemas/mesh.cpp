@@ -307,6 +307,8 @@ std::vector<GeomSubset> ReadGeomSubsets(const Prim& mesh, double time) {
   return subsets;
 }
 
+bool IsDrawnGprim(const Prim& prim) { return prim.IsA("Mesh") || IsImplicitShape(prim); }
+
 bool IsImplicitShape(const Prim& prim) {
   const std::string& t = prim.typeName();
   return t == "Sphere" || t == "Cube" || t == "Cylinder" || t == "Cone" || t == "Capsule";

@@ -37,6 +37,8 @@ std::vector<GeomSubset> ReadGeomSubsets(const Prim& mesh, double time);
 // height, axis) like OpenUSD's geomUtil generators: 10 radial segments, catmullClark for the
 // round shapes (their caps separate pieces with boundary edges), bilinear for the cube.
 bool IsImplicitShape(const Prim& prim);
+// A Mesh or an implicit shape: a gprim this renderer draws.
+bool IsDrawnGprim(const Prim& prim);
 bool TessellateImplicitShape(const Prim& prim, double time, MeshTopology* topology,
                              std::vector<glm::vec3>* points);
 

@@ -124,4 +124,38 @@ std::vector<const Prim*> Stage::Traverse() const {
   return out;
 }
 
+bool Stage::SetValue(const std::string& primPath, const std::string& attribute, const Value& value,
+                     std::string* error) {
+  auto found = byPath_.find(primPath);
+  if (found == byPath_.end()) {
+    *error = "no prim <" + primPath + ">";
+    return false;
+  }
+  Prim& prim = const_cast<Prim&>(*found->second);  // prims_ owns it; the map only views it
+  const Attribute* current = prim.GetAttribute(attribute);
+  if (!current) {
+    *error = "<" + primPath + "> has no attribute '" + attribute + "'";
+    return false;
+  }
+  const Value shape = current->Get(0.0);
+  const bool arrayType = current->typeName.size() > 2 &&
+                         current->typeName.compare(current->typeName.size() - 2, 2, "[]") == 0;
+  const bool fits =
+      value.HasValue() && value.isArray() == arrayType &&
+      (shape.HasValue() ? value.kind() == shape.kind() && value.TupleSize() == shape.TupleSize()
+                        : true);
+  if (!fits) {
+    *error = "<" + primPath + ">." + attribute + " is " + current->typeName +
+             "; the value given has another type (" + value.typeName() +
+             (value.isArray() ? "[]" : "") + ")";
+    return false;
+  }
+  Attribute edited = *current;  // a schema fallback becomes an authored opinion
+  edited.isFallback = false;
+  edited.timeSamples.clear();
+  edited.defaultValue = value;
+  prim.attributes_[attribute] = std::move(edited);
+  return true;
+}
+
 }  // namespace hds

@@ -3,7 +3,8 @@
 // inherits, variants, references, payloads, specializes; subLayer stacks within each), with
 // the strongest opinion winning per field, flattened into a tree of composed Prims.
 //
-// The stage is immutable once opened; values are resolved at a time code on request.
+// The stage is immutable once opened, but for session edits (SetValue): a host's live changes,
+// stronger than every layer and saved to none. Values are resolved at a time code on request.
 
 #include <map>
 #include <memory>
@@ -12,8 +13,8 @@
 #include <vector>
 
 #include "base/diagnostics.h"
-#include "schemas/layer.h"
 #include "base/value.h"
+#include "schemas/layer.h"
 
 namespace hds {
 
@@ -83,6 +84,7 @@ class Prim {
 
  private:
   friend class StageBuilder;
+  friend class Stage;
   std::string path_, name_, typeName_;
   Specifier specifier_ = Specifier::Def;
   std::vector<std::string> apiSchemas_;
@@ -128,6 +130,12 @@ class Stage {
   const Layer& rootLayer() const { return *rootLayer_; }
   // Every layer that took part in composition, root first (for `inspect`).
   const std::vector<std::shared_ptr<const Layer>>& usedLayers() const { return usedLayers_; }
+
+  // A session edit: `value` becomes the attribute's value at every time (its time samples go).
+  // The attribute must exist (authored or a schema fallback) and `value` must have its shape
+  // (numbers or text, tuple size, array or not); false with `error` otherwise.
+  bool SetValue(const std::string& primPath, const std::string& attribute, const Value& value,
+                std::string* error);
 
  private:
   friend class StageBuilder;

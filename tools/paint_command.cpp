@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "base/interrupt.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/camera.h"
-#include "base/interrupt.h"
 #include "schemas/layer_file.h"
 #include "schemas/light.h"
 #include "schemas/material.h"
@@ -188,7 +188,7 @@ bool BuildOffsetMesh(const Prim& mesh, double time, OffsetMesh* out, Diagnostics
 }
 
 // The light-driven poses the renderer adds to the authored diffuse offset at `time`
-// (delegate/rprim_mesh.cpp, Eq. 4.9), per vertex; zeros when the mesh has none.
+// (delegate/mesh_prim.cpp, Eq. 4.9), per vertex; zeros when the mesh has none.
 std::vector<float> BlendedPoses(const Stage& stage, const std::string& meshPath, double time,
                                 size_t vertexCount) {
   Diagnostics quiet;
@@ -343,7 +343,7 @@ int RunPaint(int argc, char** argv) {
         "paint", "--out names the input stage '" + stagePath + "'; the input is never rewritten");
 
   Diagnostics diag;
-  std::unique_ptr<Stage> stage = OpenStage(stagePath, diag, open);
+  std::shared_ptr<Stage> stage = OpenStage(stagePath, diag, open);
   std::vector<Stroke> strokes = ReadStrokeFile(strokesPath, diag);
   PrintDiagnostics(diag);
   if (!stage || diag.HasErrors()) return 1;
@@ -382,7 +382,7 @@ int RunPaint(int argc, char** argv) {
     std::vector<glm::dvec3> centerline = stroke.objectPoints;
     if (stroke.inScreenSpace) {
       centerline.clear();
-      if (!PickCenterline(*stage, stroke, int(i), time, &centerline, &error))
+      if (!PickCenterline(stage, stroke, int(i), time, &centerline, &error))
         return ReportError("paint", error);
     }
     const auto key = std::make_pair(stroke.mesh, int(stroke.target));

@@ -4,9 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
+#include "delegate/render_session.h"
 #include "schemas/xformable.h"
 
 namespace hds {
@@ -20,8 +18,8 @@ std::string Number(double v) {
 
 }  // namespace
 
-bool PickCenterline(const Stage& stage, const Stroke& stroke, int index, double time,
-                    std::vector<glm::dvec3>* out, std::string* error) {
+bool PickCenterline(const std::shared_ptr<Stage>& stage, const Stroke& stroke, int index,
+                    double time, std::vector<glm::dvec3>* out, std::string* error) {
   const std::string label = "stroke " + std::to_string(index);
   // One GL context for the whole run: creating one costs far more than a small render.
   static std::unique_ptr<RenderDelegate> renderDelegate;
@@ -30,25 +28,21 @@ bool PickCenterline(const Stage& stage, const Stroke& stroke, int index, double 
     *error = label + ": no GL context to pick the screen-space centerline: " + contextError;
     return false;
   }
-  Diagnostics diag;
-  SceneDelegate sceneDelegate(stage, diag);
-  RenderIndex renderIndex(sceneDelegate);
-  renderIndex.Populate();
+  RenderSession session(stage, *renderDelegate);
   FrameStats stats;
-  renderIndex.SetTime(time);
-  renderIndex.Sync(-1, stats);
   RenderRequest request;
   request.resolution = glm::ivec2(stroke.screen.width, stroke.screen.height);
   request.cameraPath = stroke.screen.camera;
   request.supersample = 1;  // the AOVs of the pixel itself, not of a sub-sample
   request.wantId = request.wantPosition = true;
   RenderResult result;
-  if (!renderDelegate->Render(renderIndex, sceneDelegate, request, stats, &result, diag)) {
+  if (!session.Render(time, request, stats, &result)) {
+    const Diagnostics& diag = session.diagnostics();
     *error = label + ": picking render through camera " + stroke.screen.camera + " failed" +
              (diag.Errors().empty() ? "" : ": " + diag.Errors()[0].message);
     return false;
   }
-  const Prim* mesh = stage.GetPrim(stroke.mesh);
+  const Prim* mesh = stage->GetPrim(stroke.mesh);
   const glm::dmat4 toObject = glm::inverse(ComputeWorldTransform(*mesh, time));
   for (const glm::dvec2& p : stroke.screen.points) {
     // Pixel (x, y) covers [x, x + 1) x [y, y + 1), origin top-left, rows top-down as read back.

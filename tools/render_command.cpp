@@ -9,18 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "delegate/frame_spec.h"
-#include "delegate/image_writer.h"
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
 #include "base/interrupt.h"
 #include "base/memory_budget.h"
+#include "base/temporary_file.h"
+#include "delegate/frame_spec.h"
+#include "delegate/image_writer.h"
+#include "delegate/render_session.h"
 #include "schemas/render_settings.h"
 #include "schemas/stage.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
-#include "base/temporary_file.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/output_targets.h"
@@ -350,6 +348,7 @@ nlohmann::json StatsJson(const FrameStats& s) {
   for (const auto& [phase, v] : s.ms) ms[phase] = v;
   return {{"frame", s.frame},
           {"passes", s.passes},
+          {"syncedPrims", s.syncedPrims},
           {"refinedMeshes", s.refinedMeshes},
           {"refinements", s.refinedMeshes.size()},
           {"instances", s.instances},
@@ -396,7 +395,7 @@ int RunRender(int argc, char** argv) {
   if (!o.statsFile.empty() && !CheckReplaceable(o.statsFile, &error))
     return ReportError("render", "--stats " + error);
   Diagnostics diag;
-  std::unique_ptr<Stage> stage = OpenStage(o.stage, diag, o.open);
+  std::shared_ptr<Stage> stage = OpenStage(o.stage, diag, o.open);
   PrintDiagnostics(diag);
   if (!stage) return 1;
   if (o.strict && StopsStrictRender(diag, 0, "before any frame is written")) return 1;
@@ -425,11 +424,8 @@ int RunRender(int argc, char** argv) {
   std::unique_ptr<RenderDelegate> renderDelegate = RenderDelegate::Create(&error);
   if (!renderDelegate) return ReportError("render", "no OpenGL 4.5 context: " + error);
 
-  Diagnostics frameDiag;
-  SceneDelegate sceneDelegate(*stage, frameDiag, o.purposes);
-  RenderIndex index(sceneDelegate);
-  index.SetLimitTessellation(o.limitTessellation);
-  index.Populate();
+  RenderSession session(stage, *renderDelegate, {o.purposes, o.subdiv, o.limitTessellation});
+  Diagnostics& frameDiag = session.diagnostics();
   PrintDiagnostics(frameDiag);  // what populating found (missing materials, skipped prims)
   size_t reported = frameDiag.All().size();
   if (o.strict && StopsStrictRender(frameDiag, 0, "before any frame is written")) return 1;
@@ -452,21 +448,18 @@ int RunRender(int argc, char** argv) {
     using Clock = std::chrono::steady_clock;
     FrameStats stats;
     stats.frame = frame;
-    index.SetTime(frame);
-    index.Sync(o.subdiv, stats);
-
-    const bool rendered =
-        renderDelegate->Render(index, sceneDelegate, o.request, stats, &result, frameDiag);
+    const bool rendered = session.Render(frame, o.request, stats, &result);
     // New diagnostics of this frame go out as they happen.
     const size_t frameFirst = reported;
     for (; reported < frameDiag.All().size(); ++reported)
       std::fprintf(stderr, "%s\n", frameDiag.All()[reported].Format().c_str());
     if (!rendered) return 1;
     if (stats.defaultLights && !toldDefaultLights) {
-      std::fprintf(stderr,
-                   "hdstylized render: %s; lit by the default camera key and fill lights "
-                   "(--default-lights off: unlit)\n",
-                   index.lights().empty() ? "the stage has no lights" : "--default-lights on");
+      std::fprintf(
+          stderr,
+          "hdstylized render: %s; lit by the default camera key and fill lights "
+          "(--default-lights off: unlit)\n",
+          session.index().lights().empty() ? "the stage has no lights" : "--default-lights on");
       toldDefaultLights = true;
     }
     if (o.strict && StopsStrictRender(frameDiag, frameFirst,

@@ -110,7 +110,7 @@ TEST(Relight, AnyChangeButLightsDrawsAgain) {
   ASSERT_TRUE(a->Render(2, Request(true), &f));
   EXPECT_EQ(f.stats.passes, Passes{"relight"});
   // A mesh changed (as an edit of its points would mark it): drawn, and kept again.
-  a->index().changeTracker().MarkDirty("/Demo/Creature/Geom/Head", Dirty::Points);
+  a->index().changeTracker().MarkDirty("/Demo/Creature/Geom/Head", MeshDirty::Points);
   ASSERT_TRUE(a->Render(3, Request(true), &f));
   EXPECT_EQ(f.stats.passes, Passes{"shade"});
   ASSERT_TRUE(a->Render(4, Request(true), &f));

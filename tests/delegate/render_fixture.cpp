@@ -24,23 +24,19 @@ std::unique_ptr<StageRender> StageRender::FromText(const std::string& usda, Diag
                                                    IncludedPurposes purposes) {
   std::shared_ptr<Layer> layer = ParseUsda(usda, "test.usda", diag);
   if (!layer) return nullptr;
+  std::shared_ptr<Stage> stage = Stage::FromLayer(layer, diag);
+  if (!stage) return nullptr;
   auto r = std::make_unique<StageRender>();
-  r->stage_ = Stage::FromLayer(layer, diag);
-  if (!r->stage_) return nullptr;
-  r->sceneDelegate_ = std::make_unique<SceneDelegate>(*r->stage_, r->frameDiag_, purposes);
-  r->index_ = std::make_unique<RenderIndex>(*r->sceneDelegate_);
-  r->index_->Populate();
+  r->session_ = std::make_unique<RenderSession>(stage, SharedDelegate(), SessionOptions{purposes});
   return r;
 }
 
 std::unique_ptr<StageRender> StageRender::FromFile(const std::string& path, Diagnostics& diag,
                                                    IncludedPurposes purposes) {
+  std::shared_ptr<Stage> stage = Stage::Open(path, diag);
+  if (!stage) return nullptr;
   auto r = std::make_unique<StageRender>();
-  r->stage_ = Stage::Open(path, diag);
-  if (!r->stage_) return nullptr;
-  r->sceneDelegate_ = std::make_unique<SceneDelegate>(*r->stage_, r->frameDiag_, purposes);
-  r->index_ = std::make_unique<RenderIndex>(*r->sceneDelegate_);
-  r->index_->Populate();
+  r->session_ = std::make_unique<RenderSession>(stage, SharedDelegate(), SessionOptions{purposes});
   return r;
 }
 
@@ -48,10 +44,8 @@ bool StageRender::Render(double frame, const RenderRequest& request, RenderedFra
                          int levelOverride) {
   out->stats = FrameStats{};
   out->stats.frame = frame;
-  index_->SetTime(frame);
-  index_->Sync(levelOverride, out->stats);
-  return SharedDelegate().Render(*index_, *sceneDelegate_, request, out->stats, &out->result,
-                                 frameDiag_);
+  session_->SetLevelOverride(levelOverride);
+  return session_->Render(frame, request, out->stats, &out->result);
 }
 
 std::string UvSphereMesh(const std::string& name, int slices, int stacks, double radius,

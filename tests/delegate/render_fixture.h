@@ -7,10 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 
 namespace hds::test {
 
@@ -22,7 +19,8 @@ struct RenderedFrame {
   FrameStats stats;
 };
 
-// A stage being rendered frame after frame, as `hdstylized render` does.
+// A stage being rendered frame after frame through a render session on the shared delegate,
+// as `hdstylized render` does.
 class StageRender {
  public:
   // From USD text (identifier names it in messages) or a file.
@@ -34,15 +32,13 @@ class StageRender {
   // Sets the time, syncs and renders. `levelOverride` < 0 uses the settings' level.
   bool Render(double frame, const RenderRequest& request, RenderedFrame* out,
               int levelOverride = -1);
-  Diagnostics& diagnostics() { return frameDiag_; }
-  double startTime() const { return stage_->timeRange().startTimeCode; }
-  RenderIndex& index() { return *index_; }
+  Diagnostics& diagnostics() { return session_->diagnostics(); }
+  double startTime() const { return session_->stage().timeRange().startTimeCode; }
+  RenderIndex& index() { return session_->index(); }
+  RenderSession& session() { return *session_; }
 
  private:
-  std::unique_ptr<Stage> stage_;
-  Diagnostics frameDiag_;
-  std::unique_ptr<SceneDelegate> sceneDelegate_;
-  std::unique_ptr<RenderIndex> index_;
+  std::unique_ptr<RenderSession> session_;
 };
 
 inline glm::vec4 Pixel(const RenderResult& r, int x, int y) {

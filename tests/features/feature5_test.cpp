@@ -571,7 +571,8 @@ TEST_F(EdgeEnhancement, GpuColorMatchesTheCpuReferenceFromTheAovs) {
   const float widthPixels = material.EdgeWidthPixels(float(r.height));
   EXPECT_NEAR(widthPixels, WidthPixels(kCubeRes), 1e-4);
   std::vector<sl::ShadingLight> lights;
-  for (const auto& [path, light] : stage->index().lights()) lights.push_back(ToShadingLight(light));
+  for (const auto& [path, light] : stage->index().lights())
+    lights.push_back(ToShadingLight(light.data()));
   ASSERT_EQ(lights.size(), 1u);
   int compared = 0, inBand = 0, nearThreshold = 0;
   for (int y = 2; y < r.height; y += 5)

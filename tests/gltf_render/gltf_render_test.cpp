@@ -190,7 +190,7 @@ TEST(GltfRender, BothCameraTypesRender) {
   std::set<bool> kinds;
   for (const auto& [path, camera] : s->index().cameras()) {
     SCOPED_TRACE(path);
-    kinds.insert(camera.orthographic);
+    kinds.insert(camera.data().orthographic);
     RenderRequest r = Request();
     r.cameraPath = path;
     RenderedFrame f = RenderAt(*s, 0, r);

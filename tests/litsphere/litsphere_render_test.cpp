@@ -569,7 +569,8 @@ TEST(LitSphereRender, LightSweepThroughViewAndOppositeIsContinuous) {
 
 std::vector<sl::ShadingLight> ShadingLights(StageRender& stage) {
   std::vector<sl::ShadingLight> lights;
-  for (const auto& [path, light] : stage.index().lights()) lights.push_back(ToShadingLight(light));
+  for (const auto& [path, light] : stage.index().lights())
+    lights.push_back(ToShadingLight(light.data()));
   return lights;
 }
 

@@ -13,7 +13,7 @@ namespace hds {
 
 bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                     std::string* error) {
-  auto scene = AccuracyScene::Open(options.edgeStage, error);
+  auto scene = AccuracyScene::Open(options.edgeStage, delegate, error);
   if (!scene) return false;
   RenderRequest request;
   request.resolution = options.resolution;
@@ -21,8 +21,7 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   request.edgeMethod = EdgeFieldMethod::Exact;
   RenderResult result;
   double ms = 0, edgeMs = 0;
-  if (!scene->Measure(delegate, request, -1, options.repeats, &result, &ms, error, "edgeField",
-                      &edgeMs))
+  if (!scene->Measure(request, -1, options.repeats, &result, &ms, error, "edgeField", &edgeMs))
     return false;
   if (result.edgeDistance.empty()) {
     *error = options.edgeStage + ": no edge field (no material with an edge width)";
@@ -48,7 +47,7 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   RenderResult aovs;
   FrameStats aovStats;
   double aovMs = 0;
-  if (!scene->Render(delegate, aovRequest, -1, &aovs, &aovStats, &aovMs, error)) return false;
+  if (!scene->Render(aovRequest, -1, &aovs, &aovStats, &aovMs, error)) return false;
   const EdgeFieldSettings settings =
       scene->index().settings() ? scene->index().settings()->edge : EdgeFieldSettings{};
   const EdgeGBuffer gbuffer{aovs.width, aovs.height, aovs.depth, aovs.normal, aovs.id};
@@ -109,8 +108,7 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   request.edgeMethod = EdgeFieldMethod::Sparse;
   for (int m : samples) {
     request.edgeSamples = m;
-    if (!scene->Measure(delegate, request, -1, options.repeats, &result, &ms, error, "edgeField",
-                        &edgeMs))
+    if (!scene->Measure(request, -1, options.repeats, &result, &ms, error, "edgeField", &edgeMs))
       return false;
     add(m, result.edgeDistance);
   }

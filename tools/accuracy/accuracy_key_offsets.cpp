@@ -185,31 +185,31 @@ std::string StageText(const CaseStage& c, const std::string& alpha, const std::s
 
 // A stage from text, rendered frame after frame at changing times.
 struct Sequence {
-  Diagnostics diag;
-  std::unique_ptr<Stage> stage;
-  std::unique_ptr<SceneDelegate> scene;
-  std::unique_ptr<RenderIndex> index;
+  std::unique_ptr<RenderSession> session;
+  SceneDelegate* scene = nullptr;  // the session's
+  RenderIndex* index = nullptr;    // the session's
 
-  static std::unique_ptr<Sequence> FromText(const std::string& text, std::string* error) {
-    auto s = std::make_unique<Sequence>();
-    std::shared_ptr<Layer> layer = ParseUsda(text, "key_offsets.usda", s->diag);
-    if (layer) s->stage = Stage::FromLayer(layer, s->diag);
-    if (!s->stage || s->diag.HasErrors()) {
-      *error = "key offset stage: " + ErrorText(s->diag);
+  static std::unique_ptr<Sequence> FromText(const std::string& text, RenderDelegate& delegate,
+                                            std::string* error) {
+    Diagnostics diag;
+    std::shared_ptr<Layer> layer = ParseUsda(text, "key_offsets.usda", diag);
+    std::shared_ptr<Stage> stage = layer ? Stage::FromLayer(layer, diag) : nullptr;
+    if (!stage || diag.HasErrors()) {
+      *error = "key offset stage: " + ErrorText(diag);
       return nullptr;
     }
-    s->scene = std::make_unique<SceneDelegate>(*s->stage, s->diag);
-    s->index = std::make_unique<RenderIndex>(*s->scene);
-    s->index->Populate();
+    auto s = std::make_unique<Sequence>();
+    s->session = std::make_unique<RenderSession>(stage, delegate);
+    s->scene = &s->session->sceneDelegate();
+    s->index = &s->session->index();
     return s;
   }
 
   // Frames first..last after one warm-up frame: *totalMs sums sync + Render per frame (what
   // playing the sequence costs), *syncMs the sync part, *medianMs the median Render call.
   // `afterSync` (optional) sees the synced index before each frame renders.
-  bool Play(RenderDelegate& delegate, const RenderRequest& request, double* totalMs, double* syncMs,
-            double* medianMs, std::string* error,
-            const std::function<void(double)>& afterSync = nullptr) {
+  bool Play(const RenderRequest& request, double* totalMs, double* syncMs, double* medianMs,
+            std::string* error, const std::function<void(double)>& afterSync = nullptr) {
     RenderResult result;
     std::vector<double> renderMs;
     *totalMs = *syncMs = 0;
@@ -218,13 +218,12 @@ struct Sequence {
       FrameStats stats;
       stats.frame = warmUp ? kFirstFrame : f;
       const auto start = Clock::now();
-      index->SetTime(stats.frame);
-      index->Sync(-1, stats);
+      session->Sync(stats.frame, stats);
       const double sync = MsSince(start);
       if (afterSync && !warmUp) afterSync(stats.frame);
       const auto renderStart = Clock::now();
-      if (!delegate.Render(*index, *scene, request, stats, &result, diag)) {
-        *error = "render failed: " + ErrorText(diag);
+      if (!session->Draw(request, stats, &result)) {
+        *error = "render failed: " + ErrorText(session->diagnostics());
         return false;
       }
       const double render = MsSince(renderStart);
@@ -266,7 +265,7 @@ struct CaseSpec {
 bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const CaseSpec& spec,
              KnobTable* table, std::string* error) {
   auto procedural = Sequence::FromText(
-      StageText(spec.stage, "1", spec.proceduralInputs, "", options.resolution), error);
+      StageText(spec.stage, "1", spec.proceduralInputs, "", options.resolution), delegate, error);
   if (!procedural) return false;
   std::vector<double> frames;
   FrameBrightness truth, original;
@@ -328,7 +327,7 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
     auto keyed =
         Sequence::FromText(StageText(spec.stage, spec.keyedAlpha, spec.plainInputs,
                                      KeyedOffsetText(keyFrames, offsets), options.resolution),
-                           error);
+                           delegate, error);
     if (!keyed) return false;
     // What the synced mesh hands the GPU each frame (per draw vertex, scheme none: draw vertex
     // -> coarse vertex) against the blend the error was measured with.
@@ -344,12 +343,10 @@ bool RunCase(RenderDelegate& delegate, const AccuracyOptions& options, const Cas
         delegateDiff = std::max(delegateDiff, double(std::abs(got[d] - want.at(coarse[d]))));
     };
     double sequenceMs = 0, syncMs = 0, medianMs = 0;
-    if (!keyed->Play(delegate, request, &sequenceMs, &syncMs, &medianMs, error, check))
-      return false;
+    if (!keyed->Play(request, &sequenceMs, &syncMs, &medianMs, error, check)) return false;
     // The procedural stage right after, so both see the same machine load.
     double proceduralMs = 0, proceduralSync = 0, proceduralMedian = 0;
-    if (!procedural->Play(delegate, request, &proceduralMs, &proceduralSync, &proceduralMedian,
-                          error))
+    if (!procedural->Play(request, &proceduralMs, &proceduralSync, &proceduralMedian, error))
       return false;
     table->settings.push_back(std::to_string(keyFrames.size()) + " keys");
     table->values.push_back({double(keyFrames.size()), e.max, e.mean, spec.thesis.at(K),
@@ -524,7 +521,7 @@ bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& option
     WorldGeometry(*s.scene, g, &P, &N);
     *original = DiffuseBrightness(P, N, ToShadingLight(s.scene->GetLight("/World/Key")));
     // β of the light tone at this time, from the procedural shader (its own time samples).
-    const Prim* shader = s.stage->GetPrim("/World/Looks/Toon/Shader");
+    const Prim* shader = s.session->stage().GetPrim("/World/Looks/Toon/Shader");
     const std::vector<float> w = shader->Get("inputs:edge:width", s.scene->time()).AsFloatArray();
     const std::vector<float> h = shader->Get("inputs:edge:height", s.scene->time()).AsFloatArray();
     *truth = EdgeEnhancedBrightness(*original, g.edgeDistance, kFieldWidth, w.at(2), h.at(2));

@@ -10,49 +10,48 @@
 
 namespace hds {
 
-std::unique_ptr<AccuracyScene> AccuracyScene::Open(const std::string& path, std::string* error) {
-  auto s = std::make_unique<AccuracyScene>();
-  s->stage_ = Stage::Open(path, s->diag_);
-  if (!s->stage_) {
+std::unique_ptr<AccuracyScene> AccuracyScene::Open(const std::string& path,
+                                                   RenderDelegate& delegate, std::string* error) {
+  Diagnostics diag;
+  std::shared_ptr<Stage> stage = Stage::Open(path, diag);
+  if (!stage) {
     *error = "cannot open " + path;
     return nullptr;
   }
-  s->sceneDelegate_ = std::make_unique<SceneDelegate>(*s->stage_, s->diag_);
-  s->index_ = std::make_unique<RenderIndex>(*s->sceneDelegate_);
-  s->index_->Populate();
-  s->time_ = s->stage_->timeRange().startTimeCode;
+  auto s = std::make_unique<AccuracyScene>();
+  s->session_ = std::make_unique<RenderSession>(stage, delegate);
+  s->time_ = stage->timeRange().startTimeCode;
   return s;
 }
 
-bool AccuracyScene::Render(RenderDelegate& delegate, const RenderRequest& request,
-                           int levelOverride, RenderResult* result, FrameStats* stats,
-                           double* wallMs, std::string* error) {
+bool AccuracyScene::Render(const RenderRequest& request, int levelOverride, RenderResult* result,
+                           FrameStats* stats, double* wallMs, std::string* error) {
   *stats = FrameStats{};
   stats->frame = time_;
-  index_->SetTime(time_);
-  index_->Sync(levelOverride, *stats);
+  session_->SetLevelOverride(levelOverride);
+  session_->Sync(time_, *stats);
   // Every frame is drawn: a repeated frame of a still stage would otherwise be relit, and the
   // report times and compares the passes of the setting under test.
   RenderRequest drawn = request;
   drawn.relight = false;
   const auto start = std::chrono::steady_clock::now();
-  const bool ok = delegate.Render(*index_, *sceneDelegate_, drawn, *stats, result, diag_);
+  const bool ok = session_->Draw(drawn, *stats, result);
   *wallMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!ok) *error = "render failed";
   return ok;
 }
 
-bool AccuracyScene::Measure(RenderDelegate& delegate, const RenderRequest& request,
-                            int levelOverride, int repeats, RenderResult* result, double* medianMs,
-                            std::string* error, const std::string& phase, double* medianPhaseMs) {
+bool AccuracyScene::Measure(const RenderRequest& request, int levelOverride, int repeats,
+                            RenderResult* result, double* medianMs, std::string* error,
+                            const std::string& phase, double* medianPhaseMs) {
   FrameStats stats;
   double ms = 0;
   // Warm-up: programs compiled, targets sized, this level's meshes refined and uploaded.
-  if (!Render(delegate, request, levelOverride, result, &stats, &ms, error)) return false;
+  if (!Render(request, levelOverride, result, &stats, &ms, error)) return false;
   std::vector<double> wall, phaseMs;
   for (int i = 0; i < repeats; ++i) {
-    if (!Render(delegate, request, levelOverride, result, &stats, &ms, error)) return false;
+    if (!Render(request, levelOverride, result, &stats, &ms, error)) return false;
     wall.push_back(ms);
     phaseMs.push_back(stats.PhaseMs(phase));
   }

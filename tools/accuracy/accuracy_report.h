@@ -9,10 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 
 namespace hds {
 
@@ -29,24 +26,23 @@ struct AccuracyOptions {
 // A stage rendered frame after frame at its start time.
 class AccuracyScene {
  public:
-  static std::unique_ptr<AccuracyScene> Open(const std::string& path, std::string* error);
+  // A render session on `delegate` for the stage at `path`.
+  static std::unique_ptr<AccuracyScene> Open(const std::string& path, RenderDelegate& delegate,
+                                             std::string* error);
   // Syncs (levelOverride >= 0 replaces the settings' subdivision level) and renders; *wallMs is
-  // the Render call's wall time (sync excluded).
-  bool Render(RenderDelegate& delegate, const RenderRequest& request, int levelOverride,
-              RenderResult* result, FrameStats* stats, double* wallMs, std::string* error);
+  // the render's wall time (sync excluded).
+  bool Render(const RenderRequest& request, int levelOverride, RenderResult* result,
+              FrameStats* stats, double* wallMs, std::string* error);
   // Median wall ms (and of the `phase` in FrameStats::ms when given) over `repeats` frames
   // after one warm-up frame; the last frame's result stays in *result.
-  bool Measure(RenderDelegate& delegate, const RenderRequest& request, int levelOverride,
-               int repeats, RenderResult* result, double* medianMs, std::string* error,
-               const std::string& phase = "", double* medianPhaseMs = nullptr);
-  RenderIndex& index() { return *index_; }
-  SceneDelegate& sceneDelegate() { return *sceneDelegate_; }
+  bool Measure(const RenderRequest& request, int levelOverride, int repeats, RenderResult* result,
+               double* medianMs, std::string* error, const std::string& phase = "",
+               double* medianPhaseMs = nullptr);
+  RenderIndex& index() { return session_->index(); }
+  SceneDelegate& sceneDelegate() { return session_->sceneDelegate(); }
 
  private:
-  std::unique_ptr<Stage> stage_;
-  Diagnostics diag_;
-  std::unique_ptr<SceneDelegate> sceneDelegate_;
-  std::unique_ptr<RenderIndex> index_;
+  std::unique_ptr<RenderSession> session_;
   double time_ = 0.0;
 };
 

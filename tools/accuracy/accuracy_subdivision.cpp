@@ -62,7 +62,7 @@ size_t DrawDataBytes(const RenderIndex& index) {
 
 bool SweepSubdivision(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                       std::string* error) {
-  auto scene = AccuracyScene::Open(options.stage, error);
+  auto scene = AccuracyScene::Open(options.stage, delegate, error);
   if (!scene) return false;
   // Uniform levels, then limit evaluation at N samples per face side (N = 2^k: the samples
   // sit at the parameters of uniform level k's vertices).
@@ -83,7 +83,7 @@ bool SweepSubdivision(RenderDelegate& delegate, const AccuracyOptions& options, 
   request.wantNormal = true;  // the shading normal: where the terminator falls
   RenderResult result;
   double ms = 0;
-  if (!scene->Measure(delegate, request, referenceLevel, 0, &result, &ms, error)) return false;
+  if (!scene->Measure(request, referenceLevel, 0, &result, &ms, error)) return false;
   const std::vector<uint8_t> reference = Coverage(result);
   const glm::vec3 towardLight = SideLight(result);
   const std::vector<uint8_t> referenceLit = LitMask(result, towardLight);
@@ -127,8 +127,7 @@ bool SweepSubdivision(RenderDelegate& delegate, const AccuracyOptions& options, 
   for (const Setting& setting : settings) {
     const int level = setting.level;
     scene->index().SetLimitTessellation(setting.rate);
-    const bool measured =
-        scene->Measure(delegate, request, level, options.repeats, &result, &ms, error);
+    const bool measured = scene->Measure(request, level, options.repeats, &result, &ms, error);
     scene->index().SetLimitTessellation(0);
     if (!measured) return false;
     double sum = 0, maxD = 0, maxPct = 0;

@@ -7,7 +7,7 @@ namespace hds {
 
 bool SweepSupersample(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                       std::string* error) {
-  auto scene = AccuracyScene::Open(options.stage, error);
+  auto scene = AccuracyScene::Open(options.stage, delegate, error);
   if (!scene) return false;
   const std::vector<int> factors =
       options.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 3, 4};
@@ -17,7 +17,7 @@ bool SweepSupersample(RenderDelegate& delegate, const AccuracyOptions& options, 
   request.supersample = referenceFactor;
   RenderResult result;
   double ms = 0;
-  if (!scene->Measure(delegate, request, -1, 0, &result, &ms, error)) return false;
+  if (!scene->Measure(request, -1, 0, &result, &ms, error)) return false;
   const std::vector<float> reference = ToDisplay(result.color);
 
   table->id = "supersample";
@@ -37,7 +37,7 @@ bool SweepSupersample(RenderDelegate& delegate, const AccuracyOptions& options, 
   const int defaultFactor = scene->index().settings() ? scene->index().settings()->supersample : 1;
   for (int n : factors) {
     request.supersample = n;
-    if (!scene->Measure(delegate, request, -1, options.repeats, &result, &ms, error)) return false;
+    if (!scene->Measure(request, -1, options.repeats, &result, &ms, error)) return false;
     const ColorError e =
         CompareColor(ToDisplay(result.color), reference, result.width, result.height);
     if (n == defaultFactor) table->defaultRow = int(table->settings.size());
@@ -50,7 +50,7 @@ bool SweepSupersample(RenderDelegate& delegate, const AccuracyOptions& options, 
 
 bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                     std::string* error) {
-  auto scene = AccuracyScene::Open(options.stage, error);
+  auto scene = AccuracyScene::Open(options.stage, delegate, error);
   if (!scene) return false;
   RenderRequest request;
   request.resolution = options.resolution;
@@ -58,7 +58,7 @@ bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   request.precision = ColorPrecision::Float32;
   RenderResult result;
   double ms = 0;
-  if (!scene->Measure(delegate, request, -1, 0, &result, &ms, error)) return false;
+  if (!scene->Measure(request, -1, 0, &result, &ms, error)) return false;
   const std::vector<float> referenceLinear = result.color;
   const std::vector<float> reference = ToDisplay(referenceLinear);
 
@@ -76,7 +76,7 @@ bool SweepPrecision(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   table->defaultRow = 0;  // RenderRequest and `render --precision` default to float
   for (ColorPrecision p : {ColorPrecision::Float32, ColorPrecision::Float16}) {
     request.precision = p;
-    if (!scene->Measure(delegate, request, -1, options.repeats, &result, &ms, error)) return false;
+    if (!scene->Measure(request, -1, options.repeats, &result, &ms, error)) return false;
     const ColorError e =
         CompareColor(ToDisplay(result.color), reference, result.width, result.height);
     const ColorError linear =

@@ -10,7 +10,7 @@
 namespace hds {
 bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                         std::string* error) {
-  auto scene = AccuracyScene::Open(options.litSphereStage, error);
+  auto scene = AccuracyScene::Open(options.litSphereStage, delegate, error);
   if (!scene) return false;
   const float maxAnisotropy = MaxTextureAnisotropy();  // the delegate's context is current
   const bool anisotropic = maxAnisotropy > 1.0f;
@@ -22,7 +22,7 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
   request.litSphereFilter = MapFilter::Trilinear;
   RenderResult result;
   double ms = 0;
-  if (!scene->Measure(delegate, request, -1, 0, &result, &ms, error)) return false;
+  if (!scene->Measure(request, -1, 0, &result, &ms, error)) return false;
   const std::vector<float> reference = ToDisplay(result.color);
 
   table->id = "texture_filter";
@@ -63,8 +63,7 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
   for (const Setting& s : settings) {
     request.litSphereFilter = s.filter;
     double shadeMs = 0;
-    if (!scene->Measure(delegate, request, -1, options.repeats, &result, &ms, error, "shade",
-                        &shadeMs))
+    if (!scene->Measure(request, -1, options.repeats, &result, &ms, error, "shade", &shadeMs))
       return false;
     const ColorError e =
         CompareColor(ToDisplay(result.color), reference, result.width, result.height);

@@ -15,10 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 #include "tools/bench/bench_stats.h"
 
 namespace hds {
@@ -32,10 +29,8 @@ glm::ivec2 EdgeBenchResolution() {
 
 struct EdgeBenchScene {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage;
   std::unique_ptr<RenderDelegate> renderDelegate;
-  std::unique_ptr<SceneDelegate> sceneDelegate;
-  std::unique_ptr<RenderIndex> index;
+  std::unique_ptr<RenderSession> session;
   std::string error;
 
   static EdgeBenchScene& Get() {
@@ -44,19 +39,14 @@ struct EdgeBenchScene {
   }
   EdgeBenchScene() {
     const std::string path = HDS_SOURCE_DIR "/stages/edge_cube.usda";
-    stage = Stage::Open(path, diag);
+    std::shared_ptr<Stage> stage = Stage::Open(path, diag);
     renderDelegate = RenderDelegate::Create(&error);
-    if (!stage) {
-      error = "cannot open " + path;
-      return;
-    }
-    sceneDelegate = std::make_unique<SceneDelegate>(*stage, diag);
-    index = std::make_unique<RenderIndex>(*sceneDelegate);
-    index->Populate();
+    if (!stage) error = "cannot open " + path;
+    if (stage && renderDelegate) session = std::make_unique<RenderSession>(stage, *renderDelegate);
   }
   bool Ok(benchmark::State& state) {
-    if (!stage || !renderDelegate) state.SkipWithError(error.c_str());
-    return stage && renderDelegate;
+    if (!session) state.SkipWithError(error.c_str());
+    return session != nullptr;
   }
 };
 
@@ -71,10 +61,7 @@ void EdgeFrame(benchmark::State& state, int samples) {
   request.edgeSamples = samples;
   RenderResult result;
   auto render = [&](FrameStats& stats) {
-    scene.index->SetTime(0.0);
-    scene.index->Sync(-1, stats);
-    return scene.renderDelegate->Render(*scene.index, *scene.sceneDelegate, request, stats, &result,
-                                        scene.diag);
+    return scene.session->Render(0.0, request, stats, &result);
   };
   FrameStats warm;  // programs compiled, targets allocated, meshes uploaded
   if (!render(warm)) {

@@ -16,10 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 #include "tools/bench/bench_stats.h"
 
 #ifndef HDS_EXTERNAL_DIR
@@ -51,7 +48,7 @@ BENCHMARK(GltfFoxStageOpen)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void GltfFoxAnimationFrame(benchmark::State& state) {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage = Stage::Open(kFoxGlb, diag);
+  std::shared_ptr<Stage> stage = Stage::Open(kFoxGlb, diag);
   std::string error;
   std::unique_ptr<RenderDelegate> rd = RenderDelegate::Create(&error);
   if (!stage || !rd) {
@@ -62,20 +59,17 @@ void GltfFoxAnimationFrame(benchmark::State& state) {
   request.resolution = glm::ivec2(1920, 1080);
   if (const char* env = std::getenv("HDS_BENCH_RES"))
     std::sscanf(env, "%dx%d", &request.resolution.x, &request.resolution.y);
-  SceneDelegate sceneDelegate(*stage, diag);
-  RenderIndex index(sceneDelegate);
-  index.Populate();
+  RenderSession session(stage, *rd);
   const double start = stage->timeRange().startTimeCode, end = stage->timeRange().endTimeCode;
 
   auto renderFrame = [&](double t, double* syncMs, double* renderMs) {
     FrameStats stats;
     RenderResult result;
     auto t0 = Clock::now();
-    index.SetTime(t);
-    index.Sync(-1, stats);
+    session.Sync(t, stats);
     *syncMs = MsSince(t0);
     t0 = Clock::now();
-    const bool ok = rd->Render(index, sceneDelegate, request, stats, &result, diag);
+    const bool ok = session.Draw(request, stats, &result);
     *renderMs = MsSince(t0);
     return ok && !stats.evaluatedMeshes.empty();
   };

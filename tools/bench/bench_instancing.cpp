@@ -14,10 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 #include "schemas/usda_parser.h"
 #include "tools/bench/bench_stats.h"
 
@@ -109,22 +106,15 @@ std::string StageText(int instances, int quads, bool merged) {
 
 struct Scene {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage;
-  std::unique_ptr<SceneDelegate> sceneDelegate;
-  std::unique_ptr<RenderIndex> index;
+  std::unique_ptr<RenderSession> session;
   RenderResult result;
-  explicit Scene(const std::string& text) {
+  Scene(const std::string& text, RenderDelegate& rd) {
     std::shared_ptr<Layer> layer = ParseUsda(text, "bench_instancing.usda", diag);
-    if (layer) stage = Stage::FromLayer(layer, diag);
-    if (!stage) return;
-    sceneDelegate = std::make_unique<SceneDelegate>(*stage, diag);
-    index = std::make_unique<RenderIndex>(*sceneDelegate);
-    index->Populate();
+    std::shared_ptr<Stage> stage = layer ? Stage::FromLayer(layer, diag) : nullptr;
+    if (stage) session = std::make_unique<RenderSession>(stage, rd);
   }
-  bool Render(RenderDelegate& rd, const RenderRequest& request, FrameStats* stats) {
-    index->SetTime(0);
-    index->Sync(-1, *stats);
-    return rd.Render(*index, *sceneDelegate, request, *stats, &result, diag);
+  bool Render(const RenderRequest& request, FrameStats* stats) {
+    return session->Render(0, request, *stats, &result);
   }
 };
 
@@ -133,9 +123,9 @@ void InstancedVsMerged(benchmark::State& state) {
   std::string error;
   auto renderer = RenderDelegate::Create(&error);
   if (!renderer) return state.SkipWithError(error.c_str());
-  Scene instanced(StageText(instances, quads, false));
-  Scene merged(StageText(instances, quads, true));
-  if (!instanced.index || !merged.index) return state.SkipWithError("cannot build the stages");
+  Scene instanced(StageText(instances, quads, false), *renderer);
+  Scene merged(StageText(instances, quads, true), *renderer);
+  if (!instanced.session || !merged.session) return state.SkipWithError("cannot build the stages");
   RenderRequest request;
   request.resolution = glm::ivec2(1920, 1080);
   if (const char* env = std::getenv("HDS_BENCH_RES"))
@@ -143,17 +133,17 @@ void InstancedVsMerged(benchmark::State& state) {
   request.supersample = 1;
   request.relight = false;  // every frame draws the geometry
   FrameStats first;
-  if (!instanced.Render(*renderer, request, &first) || first.instances != instances)
+  if (!instanced.Render(request, &first) || first.instances != instances)
     return state.SkipWithError("the instanced frame failed");
   FrameStats mergedFirst;
-  if (!merged.Render(*renderer, request, &mergedFirst) || mergedFirst.refinedMeshes.empty())
+  if (!merged.Render(request, &mergedFirst) || mergedFirst.refinedMeshes.empty())
     return state.SkipWithError("the merged mesh was not drawn (memory budget?)");
   std::vector<double> inst, merge, instCpu, mergeCpu;
   for (auto _ : state) {
     for (Scene* scene : {&instanced, &merged}) {
       FrameStats stats;
       const double cpu = ProcessCpuMs();
-      scene->Render(*renderer, request, &stats);
+      scene->Render(request, &stats);
       (scene == &instanced ? instCpu : mergeCpu).push_back(ProcessCpuMs() - cpu);
       (scene == &instanced ? inst : merge).push_back(stats.TotalMs());
     }

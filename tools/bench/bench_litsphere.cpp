@@ -13,9 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
+#include "delegate/render_session.h"
 #include "schemas/stage.h"
 #include "schemas/usda_parser.h"
 
@@ -106,28 +104,21 @@ std::string StageText(int slices, int stacks, bool litSphere) {
 // One stage rendered frame after frame.
 struct Scene {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage;
-  std::unique_ptr<SceneDelegate> sceneDelegate;
-  std::unique_ptr<RenderIndex> index;
+  std::unique_ptr<RenderSession> session;
 
-  explicit Scene(const std::string& text) {
+  Scene(const std::string& text, RenderDelegate& rd) {
     std::shared_ptr<Layer> layer = ParseUsda(text, "bench_litsphere.usda", diag);
-    if (layer) stage = Stage::FromLayer(layer, diag);
-    if (!stage) return;
-    sceneDelegate = std::make_unique<SceneDelegate>(*stage, diag);
-    index = std::make_unique<RenderIndex>(*sceneDelegate);
-    index->Populate();
+    std::shared_ptr<Stage> stage = layer ? Stage::FromLayer(layer, diag) : nullptr;
+    if (stage) session = std::make_unique<RenderSession>(stage, rd);
   }
   // The frame's "shade" ms and total ms; false when it failed.
-  bool Render(RenderDelegate& rd, double* shadeMs, double* totalMs) {
+  bool Render(double* shadeMs, double* totalMs) {
     FrameStats stats;
     RenderResult result;
     RenderRequest request;
     request.relight = false;  // every frame measured is drawn
     request.resolution = BenchResolution();
-    index->SetTime(1.0);
-    index->Sync(-1, stats);
-    if (!rd.Render(*index, *sceneDelegate, request, stats, &result, diag)) return false;
+    if (!session->Render(1.0, request, stats, &result)) return false;
     *shadeMs = stats.PhaseMs("shade");
     *totalMs = stats.TotalMs();
     return true;
@@ -145,16 +136,16 @@ void LitSphereVsToon(benchmark::State& state) {
   RenderDelegate* rd = SharedDelegate(&error);
   if (!rd) return state.SkipWithError(("no EGL context: " + error).c_str());
   const int slices = int(state.range(0)), stacks = int(state.range(1));
-  Scene lit(StageText(slices, stacks, true)), toon(StageText(slices, stacks, false));
-  if (!lit.index || !toon.index) return state.SkipWithError("bench stage did not compose");
+  Scene lit(StageText(slices, stacks, true), *rd), toon(StageText(slices, stacks, false), *rd);
+  if (!lit.session || !toon.session) return state.SkipWithError("bench stage did not compose");
   double litShade = 0, toonShade = 0, litTotal = 0, s = 0, t = 0;
-  if (!lit.Render(*rd, &s, &t) || !toon.Render(*rd, &s, &t))  // warm: uploads, programs
+  if (!lit.Render(&s, &t) || !toon.Render(&s, &t))  // warm: uploads, programs
     return state.SkipWithError("render failed");
   int64_t n = 0;
   for (auto _ : state) {
-    if (!lit.Render(*rd, &s, &t)) return state.SkipWithError("render failed");
+    if (!lit.Render(&s, &t)) return state.SkipWithError("render failed");
     litShade += s, litTotal += t;
-    if (!toon.Render(*rd, &s, &t)) return state.SkipWithError("render failed");
+    if (!toon.Render(&s, &t)) return state.SkipWithError("render failed");
     toonShade += s;
     ++n;
   }

@@ -13,9 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
+#include "delegate/render_session.h"
 #include "schemas/stage.h"
 #include "tools/bench/bench_stats.h"
 
@@ -24,23 +22,16 @@ namespace {
 
 struct OffsetScene {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage;
-  std::unique_ptr<SceneDelegate> sceneDelegate;
-  std::unique_ptr<RenderIndex> index;
-  explicit OffsetScene(const std::string& path) {
-    stage = Stage::Open(path, diag);
-    if (!stage) return;
-    sceneDelegate = std::make_unique<SceneDelegate>(*stage, diag);
-    index = std::make_unique<RenderIndex>(*sceneDelegate);
-    index->Populate();
+  std::unique_ptr<RenderSession> session;
+  OffsetScene(const std::string& path, RenderDelegate& rd) {
+    std::shared_ptr<Stage> stage = Stage::Open(path, diag);
+    if (stage) session = std::make_unique<RenderSession>(stage, rd);
   }
   // Whole-frame ms (sync + render) of `time`.
-  double Frame(RenderDelegate& rd, double time, const RenderRequest& request) {
+  double Frame(double time, const RenderRequest& request) {
     FrameStats stats;
     RenderResult result;
-    index->SetTime(time);
-    index->Sync(-1, stats);
-    rd.Render(*index, *sceneDelegate, request, stats, &result, diag);
+    session->Render(time, request, stats, &result);
     return stats.TotalMs();
   }
 };
@@ -59,22 +50,22 @@ void OffsetsVsNone(benchmark::State& state) {
       << "  over \"Keyed\" { float[] primvars:stylized:diffuseOffset = None\n"
       << "    float[] primvars:stylized:diffuseOffset.timeSamples = { 1: None } }\n"
       << "  over \"Posed\" { rel stylized:poseLight = None }\n}\n";
-  OffsetScene with(source), without(blocked);
-  if (!with.stage || !without.stage) return state.SkipWithError("cannot open offsets_demo");
+  OffsetScene with(source, *rd), without(blocked, *rd);
+  if (!with.session || !without.session) return state.SkipWithError("cannot open offsets_demo");
   RenderRequest request;
   request.relight = false;  // every frame measured is drawn
   request.resolution = glm::ivec2(1920, 1080);
   if (const char* env = std::getenv("HDS_BENCH_RES"))
     std::sscanf(env, "%dx%d", &request.resolution.x, &request.resolution.y);
   // Frames 6 and 7 alternate so the offsets are re-evaluated every frame, as in playback.
-  with.Frame(*rd, 6, request);
-  without.Frame(*rd, 6, request);
+  with.Frame(6, request);
+  without.Frame(6, request);
   std::vector<double> a, b;
   double time = 6;
   for (auto _ : state) {
     time = time == 6 ? 7 : 6;
-    a.push_back(with.Frame(*rd, time, request));
-    b.push_back(without.Frame(*rd, time, request));
+    a.push_back(with.Frame(time, request));
+    b.push_back(without.Frame(time, request));
   }
   state.counters["with_offsets_ms"] = Median(a);
   state.counters["without_ms"] = Median(b);

@@ -17,10 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "delegate/render_delegate.h"
-#include "delegate/render_index.h"
-#include "delegate/scene_delegate.h"
-#include "schemas/stage.h"
+#include "delegate/render_session.h"
 #include "tools/bench/bench_stats.h"
 
 namespace hds {
@@ -40,7 +37,7 @@ glm::ivec2 BenchResolution() {
 // One stage, one context, shared by the cases.
 struct BenchScene {
   Diagnostics diag;
-  std::unique_ptr<Stage> stage;
+  std::shared_ptr<Stage> stage;
   std::unique_ptr<RenderDelegate> renderDelegate;
   std::string error;
 
@@ -64,21 +61,15 @@ struct BenchScene {
 };
 
 struct Frame {
-  Diagnostics diag;
-  SceneDelegate sceneDelegate;
-  RenderIndex index;
+  RenderSession session;
   RenderResult result;  // reused across frames, as `hdstylized render` does
-  explicit Frame(const Stage& stage) : sceneDelegate(stage, diag), index(sceneDelegate) {
-    index.Populate();
-  }
-  bool Render(RenderDelegate& rd, double time, const RenderRequest& request,
-              FrameStats* out = nullptr) {
+  Frame(std::shared_ptr<Stage> stage, RenderDelegate& rd) : session(std::move(stage), rd) {}
+  bool Render(double time, const RenderRequest& request, FrameStats* out = nullptr) {
     FrameStats stats;
-    index.SetTime(time);
-    index.Sync(-1, stats);
-    const bool ok = rd.Render(index, sceneDelegate, request, stats, &result, diag);
+    const bool ok = session.Render(time, request, stats, &result);
     if (!ok)
-      for (const Diagnostic& d : diag.Errors()) std::fprintf(stderr, "%s\n", d.Format().c_str());
+      for (const Diagnostic& d : session.diagnostics().Errors())
+        std::fprintf(stderr, "%s\n", d.Format().c_str());
     if (out) *out = stats;
     return ok;
   }
@@ -97,16 +88,16 @@ RenderRequest Request(bool lambert) {
 void DemoCelVsLambert(benchmark::State& state) {
   BenchScene& scene = BenchScene::Demo();
   if (!scene.Ok(state)) return;
-  Frame frame(*scene.stage);
+  Frame frame(scene.stage, *scene.renderDelegate);
   const double start = scene.stage->timeRange().startTimeCode;
-  frame.Render(*scene.renderDelegate, start, Request(false));
-  frame.Render(*scene.renderDelegate, start, Request(true));
+  frame.Render(start, Request(false));
+  frame.Render(start, Request(true));
   std::vector<double> celPass, lambertPass, celFrame, lambertFrame, celCpu, lambertCpu;
   for (auto _ : state) {
     for (bool lambert : {false, true}) {
       FrameStats stats;
       const double cpuStart = ProcessCpuMs();
-      frame.Render(*scene.renderDelegate, start, Request(lambert), &stats);
+      frame.Render(start, Request(lambert), &stats);
       (lambert ? lambertCpu : celCpu).push_back(ProcessCpuMs() - cpuStart);
       (lambert ? lambertPass : celPass).push_back(stats.PhaseMs(lambert ? "lambert" : "shade"));
       (lambert ? lambertFrame : celFrame).push_back(stats.TotalMs());
@@ -140,15 +131,15 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
     std::string error;
     auto renderer = RenderDelegate::Create(&error);
     if (!renderer) return state.SkipWithError(error.c_str());
-    Frame frame(*scene.stage);
+    Frame frame(scene.stage, *renderer);
     FrameStats stats;
     double cpuStart = ProcessCpuMs();
-    frame.Render(*renderer, start, Request(false), &stats);
+    frame.Render(start, Request(false), &stats);
     firstCpu.push_back(ProcessCpuMs() - cpuStart);
     first.push_back(stats.TotalMs());
     firstPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
     cpuStart = ProcessCpuMs();
-    frame.Render(*renderer, start + 1.0, Request(false), &stats);
+    frame.Render(start + 1.0, Request(false), &stats);
     if (stats.passes != std::vector<std::string>{"relight"})
       return state.SkipWithError("the light-only frame was not relit");
     lightOnlyCpu.push_back(ProcessCpuMs() - cpuStart);

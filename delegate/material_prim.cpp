@@ -1,4 +1,4 @@
-#include "delegate/sprim_material.h"
+#include "delegate/material_prim.h"
 
 #include "delegate/shader_variant.h"
 #include "delegate/shading_uniforms.h"

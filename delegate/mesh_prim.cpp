@@ -1,4 +1,4 @@
-#include "delegate/rprim_mesh.h"
+#include "delegate/mesh_prim.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,11 +74,38 @@ std::vector<glm::dmat4> MeshPrim::DrawnTransforms() const {
   return out;
 }
 
+bool MeshPrim::AddWorldBounds(glm::dvec3* lo, glm::dvec3* hi) const {
+  bool any = false;
+  auto add = [&](const glm::dmat4& world, const std::vector<glm::vec3>& points) {
+    for (const glm::vec3& p : points) {
+      const glm::dvec3 w = glm::dvec3(world * glm::dvec4(glm::dvec3(p), 1.0));
+      if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
+      *lo = glm::min(*lo, w);
+      *hi = glm::max(*hi, w);
+      any = true;
+    }
+  };
+  if (!instanced_) {
+    add(world_, coarsePoints_);
+    return any;
+  }
+  // The points' box in each instance: exact enough for framing, cheap for thousands.
+  glm::vec3 plo(1e30f), phi(-1e30f);
+  for (const glm::vec3& p : coarsePoints_) plo = glm::min(plo, p), phi = glm::max(phi, p);
+  if (plo.x > phi.x) return false;
+  std::vector<glm::vec3> corners;
+  for (int c = 0; c < 8; ++c)
+    corners.emplace_back(c & 1 ? phi.x : plo.x, c & 2 ? phi.y : plo.y, c & 4 ? phi.z : plo.z);
+  for (const MeshInstance& inst : instances_) add(inst.world, corners);
+  return any;
+}
+
 void MeshPrim::Release() {
   valid_ = false;
   refiner_ = MeshRefiner();
   draw_ = MeshDrawData();
   topology_ = MeshTopology();
+  coarsePoints_.clear();
   channelPrimvars_.clear();
   changed_ = ~0u;
 }
@@ -90,8 +117,8 @@ int MeshPrim::ChannelFor(const std::string& primvarName) const {
 
 void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats,
                     int limitTessellation) {
-  const int meshLevel = delegate.GetRefineLevel(path_);
-  if (meshLevel >= 0) level = meshLevel;
+  if (*dirtyBits & MeshDirty::RefineLevel) refineLevel_ = delegate.GetRefineLevel(path_);
+  if (refineLevel_ >= 0) level = refineLevel_;
   try {
     SyncAtLevel(delegate, level, dirtyBits, stats, limitTessellation);
   } catch (const std::bad_alloc&) {
@@ -110,39 +137,41 @@ void MeshPrim::Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, Fr
 void MeshPrim::SyncAtLevel(SceneDelegate& delegate, int level, DirtyBits* dirtyBits,
                            FrameStats& stats, int limitTessellation) {
   DirtyBits bits = *dirtyBits;
-  if (level != builtLevel_ || limitTessellation != builtLimit_) bits |= Dirty::Topology;
+  if (level != builtLevel_ || limitTessellation != builtLimit_) bits |= MeshDirty::Topology;
 
   // A mesh that cannot be drawn syncs nothing else: the other dirty bits stay set, so the
   // frame in which its topology becomes valid reads its transform, visibility, ... too.
-  if (bits & Dirty::Topology) {
+  if (bits & MeshDirty::Topology) {
     if (!SyncTopology(delegate, level, limitTessellation, stats)) {
-      *dirtyBits = bits & ~Dirty::Topology;
+      *dirtyBits = bits & ~MeshDirty::Topology;
       return;
     }
-    bits |= Dirty::Points | Dirty::Primvar | Dirty::MaterialId;
+    bits |= MeshDirty::Points | MeshDirty::Primvar | MeshDirty::MaterialId;
   }
   if (!valid_) {
-    *dirtyBits = bits & ~Dirty::Topology;
+    *dirtyBits = bits & ~MeshDirty::Topology;
     return;
   }
-  if (bits & (Dirty::Points | Dirty::Primvar)) {
-    if (bits & Dirty::Points) SyncPoints(delegate);
+  if (bits & (MeshDirty::Points | MeshDirty::Primvar)) {
+    if (bits & MeshDirty::Points) SyncPoints(delegate);
     SyncPrimvars(delegate);
     stats.evaluatedMeshes.push_back(path_);
   }
-  if (bits & Dirty::MaterialId) SyncMaterials(delegate);
+  if (bits & MeshDirty::MaterialId) SyncMaterials(delegate);
+  if (bits & MeshDirty::DoubleSided) doubleSided_ = delegate.GetDoubleSided(path_);
   instanced_ = delegate.IsInstanced(path_);
   if (instanced_) {
     // Visibility and finiteness are per instance: the delegate leaves out hidden and bad ones.
-    if (bits & (Dirty::Transform | Dirty::Visibility)) instances_ = delegate.GetInstances(path_);
+    if (bits & (MeshDirty::Transform | MeshDirty::Visibility))
+      instances_ = delegate.GetInstances(path_);
     visible_ = !instances_.empty();
     finiteTransform_ = true;
   } else {
-    if (bits & Dirty::Transform) {
+    if (bits & MeshDirty::Transform) {
       world_ = delegate.GetTransform(path_);
       finiteTransform_ = FirstNonFinite(world_).empty();
     }
-    if (bits & Dirty::Visibility) visible_ = delegate.GetVisible(path_);
+    if (bits & MeshDirty::Visibility) visible_ = delegate.GetVisible(path_);
   }
   *dirtyBits = Dirty::Clean;
 }
@@ -154,8 +183,6 @@ bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, int limitTessell
     valid_ = false;
     return false;
   }
-  doubleSided_ = delegate.GetDoubleSided(path_);
-
   // Which primvars need a face-varying channel is part of the topology build.
   std::vector<std::string> channels;
   std::vector<std::vector<int>> channelIndices;
@@ -234,6 +261,7 @@ void MeshPrim::SyncPoints(SceneDelegate& delegate) {
     valid_ = false;
     return;
   }
+  coarsePoints_ = points;
   std::vector<float> refined;
   refiner_.RefineVertex(&points[0].x, 3, &refined);
   refiner_.GatherVertexToDraw(refined, 3, &draw_.attributes[int(DrawAttribute::Position)]);

@@ -51,6 +51,9 @@ class MeshPrim {
   // Hydra prims own theirs, so two render indices never share a mesh's buffers.
   GpuMesh* gpu() const { return gpu_.get(); }
   void SetGpu(std::unique_ptr<GpuMesh> gpu) { gpu_ = std::move(gpu); }
+  // Grows [lo, hi] by the world-space box of the control points as drawn (each instance's
+  // transform of their box, for an instanced mesh); false when it adds nothing.
+  bool AddWorldBounds(glm::dvec3* lo, glm::dvec3* hi) const;
   // Object-space bounds of the refined points.
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
@@ -72,11 +75,13 @@ class MeshPrim {
   bool valid_ = false;
   bool visible_ = true;
   bool doubleSided_ = false;
+  int refineLevel_ = -1;  // stylized:refineLevel, -1: the frame's level
   glm::dmat4 world_ = glm::dmat4(1.0);
   bool finiteTransform_ = true;
   bool instanced_ = false;
   std::vector<MeshInstance> instances_;
   MeshTopology topology_;
+  std::vector<glm::vec3> coarsePoints_;  // as authored: the framing bounds
   int builtLevel_ = -1;
   int builtLimit_ = 0;  // the limitTessellation the refiner was built with
   MeshRefiner refiner_;

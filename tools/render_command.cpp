@@ -25,6 +25,7 @@
 #include "tools/commands.h"
 #include "tools/output_targets.h"
 #include "tools/quality/quality_preset.h"
+#include "tools/startup_stats.h"
 
 namespace hds {
 
@@ -346,8 +347,9 @@ ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>&
 }
 
 nlohmann::json StatsJson(const FrameStats& s) {
-  nlohmann::json ms = nlohmann::json::object();
+  nlohmann::json ms = nlohmann::json::object(), cpuMs = nlohmann::json::object();
   for (const auto& [phase, v] : s.ms) ms[phase] = v;
+  for (const auto& [phase, v] : s.cpuMs) cpuMs[phase] = v;
   return {{"frame", s.frame},
           {"passes", s.passes},
           {"refinedMeshes", s.refinedMeshes},
@@ -358,7 +360,8 @@ nlohmann::json StatsJson(const FrameStats& s) {
           {"uploadedBytes", s.uploadedBytes},
           {"compiledPrograms", s.compiledPrograms},
           {"defaultLights", s.defaultLights},
-          {"ms", ms}};
+          {"ms", ms},
+          {"cpuMs", cpuMs}};
 }
 
 std::string FormatG(double v) {
@@ -376,6 +379,7 @@ std::string JoinPasses(const std::vector<std::string>& passes) {
 }  // namespace
 
 int RunRender(int argc, char** argv) {
+  StartupStats startup;
   RenderOptions o;
   if (!ParseRenderArgs(argc, argv, &o)) {
     std::fputs(kRenderUsage, stderr);
@@ -395,12 +399,14 @@ int RunRender(int argc, char** argv) {
   if (!CheckWritable(o.output, &error)) return ReportError("render", error);
   if (!o.statsFile.empty() && !CheckReplaceable(o.statsFile, &error))
     return ReportError("render", "--stats " + error);
+  startup.Mark("checks");
   Diagnostics diag;
   std::unique_ptr<Stage> stage = OpenStage(o.stage, diag, o.open);
   PrintDiagnostics(diag);
   if (!stage) return 1;
   if (o.strict && StopsStrictRender(diag, 0, "before any frame is written")) return 1;
   if (!ResolveQuality(*stage, &o)) return 1;
+  startup.Mark("open");
   std::vector<double> frames;
   if (o.frames.empty()) {
     // Stage metadata gets the range check --frames gets: inf or 1e300 has no file name.
@@ -421,9 +427,11 @@ int RunRender(int argc, char** argv) {
   if (!o.statsFile.empty()) outputs.push_back({o.statsFile, "--stats"});
   if (!CheckOutputTargets(outputs, FilesReadByStage(*stage), &error))
     return ReportError("render", error);
+  startup.Mark("outputChecks");
 
   std::unique_ptr<RenderDelegate> renderDelegate = RenderDelegate::Create(&error);
   if (!renderDelegate) return ReportError("render", "no OpenGL 4.5 context: " + error);
+  startup.Mark("context");
 
   Diagnostics frameDiag;
   SceneDelegate sceneDelegate(*stage, frameDiag, o.purposes);
@@ -433,6 +441,7 @@ int RunRender(int argc, char** argv) {
   PrintDiagnostics(frameDiag);  // what populating found (missing materials, skipped prims)
   size_t reported = frameDiag.All().size();
   if (o.strict && StopsStrictRender(frameDiag, 0, "before any frame is written")) return 1;
+  startup.Mark("populate");
 
   nlohmann::json statsFrames = nlohmann::json::array();
   std::vector<double> skipped;  // --skip-existing
@@ -486,6 +495,7 @@ int RunRender(int argc, char** argv) {
   if (!o.statsFile.empty()) {
     nlohmann::json stats = {{"stage", o.stage},
                             {"renderer", renderDelegate->context().Renderer()},
+                            {"startup", startup.Json()},
                             {"frames", statsFrames}};
     if (o.skipExisting) stats["skippedFrames"] = skipped;
     if (!WriteTextFileAtomic(o.statsFile, stats.dump(2) + "\n", &error))

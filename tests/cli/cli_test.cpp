@@ -239,6 +239,15 @@ TEST_F(Cli, FramesWithAovsAndStats) {
     EXPECT_EQ(fr["frame"].get<double>(), f + 1.0);
     EXPECT_FALSE(fr["passes"].empty());
     EXPECT_TRUE(fr["ms"].contains("sync"));
+    for (const auto& [phase, ms] : fr["ms"].items())
+      EXPECT_GE(fr["cpuMs"].value(phase, -1.0), 0.0) << "no CPU time for " << phase;
+  }
+  // What a farm task pays before its first frame, once per process (docs/performance.md).
+  const nlohmann::json& startup = stats["startup"];
+  EXPECT_GT(startup.value("loadCpuMs", 0.0), 0.0) << startup.dump();
+  for (const char* phase : {"checks", "open", "outputChecks", "context", "populate"}) {
+    EXPECT_GE(startup["ms"].value(phase, -1.0), 0.0) << phase << ": " << startup.dump();
+    EXPECT_GE(startup["cpuMs"].value(phase, -1.0), 0.0) << phase << ": " << startup.dump();
   }
   // Topology is refined once; later frames only re-evaluate what moves (the breathing head).
   EXPECT_FALSE(stats["frames"][0]["refinedMeshes"].empty());

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "tests/cli/run_hds.h"
@@ -73,6 +74,14 @@ std::string XmlText(const std::string& xml, const std::string& tag) {
   return s;
 }
 
+// The regular files under `dir`, relative to it.
+std::set<std::string> FilesUnder(const std::string& dir) {
+  std::set<std::string> files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.insert(fs::relative(e.path(), dir).string());
+  return files;
+}
+
 class Submit : public ScratchTest {
  protected:
   std::string Pattern() const { return Out("demo.####.png"); }
@@ -126,6 +135,7 @@ TEST_F(Submit, SlurmScriptRendersEachChunkAsOneArrayTask) {
 
   // Run as Slurm runs it, one array task at a time, from another folder (paths are absolute).
   const std::vector<Frames> expected = {{1, 2, 3, 4}, {5, 6, 7, 8}, {9, 10}};
+  std::set<std::string> firstTaskCache;
   for (int task = 0; task < 3; ++task) {
     RemoveFrames();
     std::string out;
@@ -133,9 +143,13 @@ TEST_F(Submit, SlurmScriptRendersEachChunkAsOneArrayTask) {
         Shell("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " bash " + script, &out), 0)
         << out;
     EXPECT_EQ(FramesOnDisk(), expected[task]) << "task " << task << ":\n" << out;
+    // Only the first task compiles: the others find every program in the cache, so Mesa
+    // writes no entry for them (a miss would add one).
+    const std::set<std::string> cache = FilesUnder(Out(".hdstylized-shader-cache"));
+    if (task == 0) firstTaskCache = cache;
+    EXPECT_EQ(cache, firstTaskCache) << "task " << task << " compiled a program again";
   }
-  EXPECT_FALSE(fs::is_empty(Out(".hdstylized-shader-cache")))
-      << "Mesa wrote no shader cache where the tasks were told to";
+  EXPECT_FALSE(firstTaskCache.empty()) << "Mesa wrote no shader cache where the tasks were told to";
 }
 
 TEST_F(Submit, SlurmScriptKeepsTheOrderAndFractionsOfAFrameList) {

@@ -49,7 +49,8 @@ farm() {
   "$hds" submit "$stage" -o "$dir/demo.####.png" --frames "$frames" --chunk "$chunk" \
     --max-running 1 --engine slurm --dry-run "${res[@]}" 2>/dev/null
   local script="$dir/hdstylized-demo.sbatch"
-  sed -i "s|^exec |$env TIMEFORMAT='task-time %R %U %S'; time |" "$script"
+  # A plain `VAR=value;` before `time` would set a shell variable that the renderer never sees.
+  sed -i "s|^exec |${env:+export $env; }TIMEFORMAT='task-time %R %U %S'; time |" "$script"
   local start end id states
   start=$(date +%s.%N)
   id="$(sbatch --parsable "$script")"

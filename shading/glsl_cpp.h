@@ -45,6 +45,7 @@ using glm::step;
 #include "shading/glsl/hds_lighting.glsl"
 #include "shading/glsl/hds_litsphere.glsl"
 #include "shading/glsl/hds_math.glsl"
+#include "shading/glsl/hds_opacity.glsl"
 #include "shading/glsl/hds_ramp.glsl"
 #include "shading/glsl/hds_straight.glsl"
 #include "shading/glsl/hds_toon.glsl"

@@ -4,7 +4,9 @@
 // UsdPreviewSurface nodes. Whatever the surface, its base colour (a constant, an image, a primvar
 // reader of displayColor, or the prim's displayColor when nothing is authored) tints one default
 // ramp, and its roughness sets a specular band (docs/stage-vocabulary.md, "Non-stylized
-// materials"), so an imported asset reads as itself, in toon.
+// materials"), so an imported asset reads as itself, in toon. Its opacity (a constant, an image
+// channel, a primvar reader of displayOpacity, or the prim's displayOpacity where the colour is
+// its displayColor) cuts it out below an opacityThreshold or blends it (shading/opacity.h).
 
 #include <glm/glm.hpp>
 #include <optional>
@@ -12,6 +14,7 @@
 
 #include "schemas/diagnostics.h"
 #include "schemas/material.h"
+#include "shading/opacity.h"
 #include "shading/toon_material.h"
 
 namespace hds {
@@ -25,6 +28,7 @@ struct SurfaceLookInputs {
   bool baseFromDisplayColor = false;  // the prim's displayColor is the base colour
   float roughness = 0.5f;
   float metallic = 0.0f;
+  SurfaceOpacity opacity;  // a constant, an image channel or displayOpacity; cutout or blended
 };
 
 // The default ramp, tinted by the base colour: shadow, mid and lit tones.

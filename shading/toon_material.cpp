@@ -155,6 +155,8 @@ ToonMaterial ReadToonMaterial(const ShaderNode& node, Diagnostics& diag) {
   m.detailStrength = FloatArray(node, "detail:strength", {});
   m.detailFrequency = FloatArray(node, "detail:frequency", {});
   m.detailPrimvar = Token(node, "detail:primvar", m.detailPrimvar);
+  m.opacity.constant = ReadUnitInput(node, "opacity", 1.0f, diag);
+  m.opacity.threshold = ReadUnitInput(node, "opacityThreshold", 0.0f, diag);
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include "schemas/diagnostics.h"
 #include "schemas/material.h"
 #include "shading/glsl_cpp.h"
+#include "shading/opacity.h"
 
 namespace hds {
 
@@ -45,6 +46,7 @@ struct ToonMaterial {
   std::string detailPrimvar = "st";
   bool fromPreviewSurface = false;  // a non-stylized surface's look (shading/surface_look.h)
   bool useDisplayColor = false;     // the prim's displayColor multiplies the diffuse tones
+  SurfaceOpacity opacity;           // opaque by default
 
   bool UsesEdgeField() const;  // any non-zero edge width
 };

@@ -129,6 +129,20 @@ Value Color3(const std::vector<double>& c) {
       false);
 }
 
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// glTF's alphaMode; anything else is a warning and OPAQUE, the default. MASK with a cutoff of 0
+// keeps every fragment: opaque.
+AlphaMode ReadAlphaMode(BuildContext& ctx, const tinygltf::Material& mat,
+                        const std::string& where) {
+  if (mat.alphaMode == "MASK") return mat.alphaCutoff > 0.0 ? AlphaMode::Mask : AlphaMode::Opaque;
+  if (mat.alphaMode == "BLEND") return AlphaMode::Blend;
+  if (mat.alphaMode != "OPAQUE" && !mat.alphaMode.empty())
+    ctx.diag.Warning({ctx.file, 0, 0, ""}, where + ": alphaMode \"" + mat.alphaMode +
+                                               "\" is not OPAQUE, MASK or BLEND; rendering opaque");
+  return AlphaMode::Opaque;
+}
+
 PrimSpec* AddShader(PrimSpec* material, const std::string& name, const std::string& id) {
   PrimSpec* shader = AddChildPrim(material, "Shader", name);
   shader->AddAttribute("info:id", "token", TokenValue(id), Variability::Uniform);
@@ -158,8 +172,16 @@ void BuildMaterials(BuildContext& ctx, PrimSpec* scope, const std::string& scope
     base.resize(4, 1.0);
     PrimSpec* surface = AddShader(material, "PreviewSurface", "UsdPreviewSurface");
     surface->AddAttribute("inputs:diffuseColor", "color3f", Color3(base));
-    surface->AddAttribute("inputs:opacity", "float",
-                          Value::Number("float", base.size() > 3 ? base[3] : 1.0));
+    const AlphaMode alpha = ReadAlphaMode(ctx, mat, where);
+    // OPAQUE ignores alpha; MASK and BLEND use baseColorFactor's alpha (and the texture's, by
+    // the connection below). An alpha of 1 is left unauthored so that COLOR_0's alpha (the
+    // displayOpacity under a white baseColorFactor) applies, as COLOR_0 does to the colour.
+    if (alpha == AlphaMode::Opaque || base[3] != 1.0)
+      surface->AddAttribute("inputs:opacity", "float",
+                            Value::Number("float", alpha == AlphaMode::Opaque ? 1.0 : base[3]));
+    if (alpha == AlphaMode::Mask)
+      surface->AddAttribute("inputs:opacityThreshold", "float",
+                            Value::Number("float", mat.alphaCutoff));
     surface->AddAttribute("inputs:metallic", "float", Value::Number("float", pbr.metallicFactor));
     surface->AddAttribute("inputs:roughness", "float", Value::Number("float", pbr.roughnessFactor));
     if (mat.emissiveFactor.size() == 3)
@@ -203,6 +225,13 @@ void BuildMaterials(BuildContext& ctx, PrimSpec* scope, const std::string& scope
     for (PropertySpec& input : surface->properties)
       if (input.name == "inputs:diffuseColor")
         AddConnection(&input, path + "/BaseColorTexture.outputs:rgb");
+    if (alpha != AlphaMode::Opaque) {
+      PropertySpec* opacity = nullptr;
+      for (PropertySpec& input : surface->properties)
+        if (input.name == "inputs:opacity") opacity = &input;
+      if (!opacity) opacity = surface->AddAttribute("inputs:opacity", "float", std::nullopt);
+      AddConnection(opacity, path + "/BaseColorTexture.outputs:a");
+    }
   }
 }
 

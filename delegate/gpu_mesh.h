@@ -22,7 +22,8 @@ struct GpuInstance {
   glm::vec4 id;            // x: the id AOV value
 };
 static_assert(sizeof(GpuInstance) == 144, "GpuInstance is tightly packed");
-constexpr int kInstanceAttribute = 6;  // after DrawAttribute's; model 6-9, normal 10-12, id 13
+// After DrawAttribute's: model 7-10, normal 11-13, id 14.
+constexpr int kInstanceAttribute = int(DrawAttribute::Count);
 
 class GpuMesh {
  public:

@@ -12,6 +12,7 @@ int AttributeWidth(DrawAttribute a) {
       return 2;
     case DrawAttribute::DiffuseOffset:
     case DrawAttribute::SpecularOffset:
+    case DrawAttribute::DisplayOpacity:
       return 1;
     case DrawAttribute::Count:
       break;
@@ -33,6 +34,8 @@ const char* AttributeName(DrawAttribute a) {
       return "stylized:specularOffset";
     case DrawAttribute::DisplayColor:
       return "displayColor";
+    case DrawAttribute::DisplayOpacity:
+      return "displayOpacity";
     case DrawAttribute::Count:
       break;
   }

@@ -17,6 +17,7 @@ enum class DrawAttribute {
   DiffuseOffset,
   SpecularOffset,
   DisplayColor,
+  DisplayOpacity,
   Count
 };
 int AttributeWidth(DrawAttribute a);
@@ -33,7 +34,8 @@ struct MeshDrawData {
   // shader then sees `constant[a]` instead.
   std::vector<float> attributes[int(DrawAttribute::Count)];
   glm::vec4 constant[int(DrawAttribute::Count)] = {
-      glm::vec4(0), glm::vec4(0, 0, 1, 0), glm::vec4(0), glm::vec4(0), glm::vec4(0), glm::vec4(1)};
+      glm::vec4(0), glm::vec4(0, 0, 1, 0), glm::vec4(0), glm::vec4(0),
+      glm::vec4(0), glm::vec4(1),          glm::vec4(1)};
   std::vector<uint32_t> indices;  // triangles, sorted by material range
   std::vector<MaterialRange> ranges;
   int drawVertexCount = 0;

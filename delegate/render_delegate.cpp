@@ -11,6 +11,7 @@
 #include "delegate/finite_values.h"
 #include "delegate/shading_uniforms.h"
 #include "delegate/sprim_material.h"
+#include "delegate/transparent_order.h"
 
 namespace hds {
 
@@ -93,6 +94,20 @@ void SetFaceCulling(const MeshPrim& mesh, const glm::dmat4& model) {
   SetFaceCulling(mesh, Mirrors(model));
 }
 
+// How `range` of `mesh` is drawn: opaque, cut out or blended (Lambert frames draw all opaque).
+OpacityMode OpacityOf(const RenderIndex& index, const MeshPrim& mesh, const MaterialRange& range,
+                      bool bareLambert) {
+  if (bareLambert) return OpacityMode::Opaque;
+  return index.MaterialFor(range.materialPath).OpacityFor(mesh.HasTranslucentDisplayOpacity());
+}
+
+// pass_opacity.glsl's uniforms and texture (unit 4: the shading pass uses 0-3).
+void BindOpacity(const GlProgram& program, const MaterialPrim& material,
+                 const GpuTexture* texture) {
+  material.SetOpacityUniforms(program);
+  if (texture) ImagePass::BindTexture(program, "uOpacityTexture", 4, texture->id());
+}
+
 }  // namespace
 
 struct RenderDelegate::FrameSetup {
@@ -109,7 +124,8 @@ struct RenderDelegate::FrameSetup {
   // The AOV attachments (1: normal, 2: position + depth, 3: id): all of them exist when any
   // AOV is requested, only the requested ones are drawn, cleared and read back.
   bool aovNormal = false, aovPosition = false, aovId = false;
-  bool capture = false;  // the shading pass keeps the surface capture
+  bool capture = false;      // the shading pass keeps the surface capture
+  bool transparent = false;  // a blended range is drawn: the transparent pass runs
   EdgeFieldSettings edgeSettings;
   std::map<std::string, float> materialIds;  // g-buffer ids, background -1
   std::map<const MeshPrim*, float> primIds;  // id AOV value of each non-instanced mesh
@@ -251,7 +267,7 @@ const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRol
 }
 
 bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame,
-                                        std::string* error) {
+                                        Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight,
                     {GL_RGBA32F, GL_R32F}, true, error))
     return false;
@@ -264,10 +280,13 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
   geometryBuffer_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  program->Use();
-  program->SetUniform("uViewProjection", frame.viewProjection);
-  SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
-  SetClipPlanes(*program, frame.camera.clipPlanes);
+  auto use = [&](const GlProgram& p) {
+    p.Use();
+    p.SetUniform("uViewProjection", frame.viewProjection);
+    SetViewUniforms(p, frame.viewRotation, frame.camera.orthographic);
+    SetClipPlanes(p, frame.camera.clipPlanes);
+  };
+  use(*program);
   EnableClipDistances(int(frame.camera.clipPlanes.size()));
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
@@ -276,19 +295,49 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
     for (const MaterialRange& range : draw.ranges) {
+      // Blended surfaces stay out of the edge field; a cutout's cut part is discarded.
+      const OpacityMode mode = OpacityOf(index, *mesh, range, false);
+      if (mode == OpacityMode::Blend) continue;
+      const GlProgram* drawn = program;
+      if (mode == OpacityMode::Cutout) {
+        const MaterialPrim& material = index.MaterialFor(range.materialPath);
+        std::vector<std::string> defines;
+        const GpuTexture* texture = OpacityVariant(material, mode, &defines, diag, stats);
+        drawn = shaders_->Get("pass_mesh.vert.glsl", "pass_gbuffer.frag.glsl", defines, error);
+        if (!drawn) return false;
+        use(*drawn);
+        BindOpacity(*drawn, material, texture);
+      }
       auto id = frame.materialIds.find(range.materialPath);
-      program->SetUniform("uMaterialId", id == frame.materialIds.end() ? 0.0f : id->second);
-      DrawRange(*program, *mesh, model, range, frame.CountsOf(*mesh));
+      drawn->SetUniform("uMaterialId", id == frame.materialIds.end() ? 0.0f : id->second);
+      DrawRange(*drawn, *mesh, model, range, frame.CountsOf(*mesh));
+      if (drawn != program) use(*program);
     }
   }
   EnableClipDistances(0);
   return true;
 }
 
+const GpuTexture* RenderDelegate::OpacityVariant(const MaterialPrim& material, OpacityMode mode,
+                                                 std::vector<std::string>* defines,
+                                                 Diagnostics& diag, FrameStats& stats) {
+  if (mode == OpacityMode::Opaque) return nullptr;
+  const SurfaceOpacity& opacity = material.opacity();
+  defines->push_back("HDS_OPACITY");
+  if (mode == OpacityMode::Cutout) defines->push_back("HDS_ALPHA_CUTOUT");
+  if (opacity.fromDisplayOpacity) defines->push_back("HDS_DISPLAY_OPACITY");
+  // The base colour's own image shares its upload: alpha is never decoded from sRGB.
+  const TextureRole role =
+      opacity.texture == material.diffuseTexture() ? TextureRole::Color : TextureRole::Data;
+  const GpuTexture* texture = TextureFor(opacity.texture, role, diag, stats);
+  if (texture) defines->push_back("HDS_OPACITY_TEXTURE");
+  return texture;
+}
+
 const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
                                               const MaterialPrim& material, const FrameSetup& frame,
                                               Diagnostics& diag, FrameStats& stats,
-                                              std::string* error) {
+                                              std::string* error, OpacityMode mode) {
   std::vector<std::string> defines;
   if (frame.Aovs()) defines.push_back("HDS_AOVS");
   if (frame.request->bareLambert) {
@@ -330,7 +379,9 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
     if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
     if (material.useDisplayColor()) defines.push_back("HDS_DISPLAY_COLOR");
   }
-  const bool edge = frame.edgeField && material.usesEdgeField();
+  const GpuTexture* opacity = OpacityVariant(material, mode, &defines, diag, stats);
+  // Blended surfaces are not in the edge field (drawn after it).
+  const bool edge = frame.edgeField && material.usesEdgeField() && mode != OpacityMode::Blend;
   if (edge) defines.push_back("HDS_EDGE_FIELD");
   if (frame.capture) {
     defines.push_back("HDS_SURFACE_CAPTURE");
@@ -349,6 +400,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   } else if (diffuse) {
     ImagePass::BindTexture(*program, "uDiffuseTexture", 0, diffuse->id());
   }
+  if (mode != OpacityMode::Opaque) BindOpacity(*program, material, opacity);
   if (edge) {
     ImagePass::BindTexture(*program, "uEdgeDistance", 1, edgeField_->distance());
     program->SetUniform("uEdgeWidthPixels", material.EdgeWidthPixels(float(frame.internalHeight)));
@@ -387,8 +439,10 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
     for (const MaterialRange& range : draw.ranges) {
-      const GlProgram* program =
-          BindMaterial(index, index.MaterialFor(range.materialPath), frame, diag, stats, error);
+      const OpacityMode mode = OpacityOf(index, *mesh, range, frame.request->bareLambert);
+      if (mode == OpacityMode::Blend) continue;  // the transparent pass draws it
+      const GlProgram* program = BindMaterial(index, index.MaterialFor(range.materialPath), frame,
+                                              diag, stats, error, mode);
       if (!program) return false;
       program->SetUniform("uViewProjection", frame.viewProjection);
       SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
@@ -404,6 +458,53 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
   EnableClipDistances(0);
   glDisable(GL_STENCIL_TEST);
   return true;
+}
+
+bool RenderDelegate::DrawTransparent(const RenderIndex& index, const FrameSetup& frame,
+                                     Diagnostics& diag, FrameStats& stats, std::string* error) {
+  std::vector<TransparentDraw> draws;
+  for (const auto& [path, mesh] : index.meshes()) {
+    if (!mesh->IsValid() || !mesh->IsVisible()) continue;
+    for (const MaterialRange& range : mesh->drawData().ranges)
+      if (OpacityOf(index, *mesh, range, false) == OpacityMode::Blend)
+        draws.push_back({mesh.get(), &range});
+  }
+  SortBackToFront(&draws, frame.eye);
+  shadeTarget_.Bind();
+  // Color only: depth and the AOVs stay the opaque surface's.
+  shadeTarget_.DrawOnly({true});
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  // "Over" (hdsOver in hds_opacity.glsl): color by the source's opacity, alpha accumulated.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  EnableClipDistances(int(frame.camera.clipPlanes.size()));
+  bool ok = true;
+  for (const TransparentDraw& d : draws) {
+    const MeshPrim& mesh = *d.mesh;
+    const glm::dmat4 model = glm::translate(glm::dmat4(1.0), -frame.eye) * mesh.worldTransform();
+    const MeshDrawData& draw = mesh.drawData();
+    for (int a = 0; a < int(DrawAttribute::Count); ++a)
+      if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
+    const GlProgram* program = BindMaterial(index, index.MaterialFor(d.range->materialPath), frame,
+                                            diag, stats, error, OpacityMode::Blend);
+    if (!program) {
+      ok = false;
+      break;
+    }
+    program->SetUniform("uViewProjection", frame.viewProjection);
+    SetViewUniforms(*program, frame.viewRotation, frame.camera.orthographic);
+    SetClipPlanes(*program, frame.camera.clipPlanes);
+    program->SetUniform("uCameraAxes", glm::mat3(glm::inverse(frame.viewRotation)));
+    auto primId = frame.primIds.find(&mesh);
+    program->SetUniform("uPrimId", primId == frame.primIds.end() ? 0.0f : primId->second);
+    DrawRange(*program, mesh, model, *d.range, frame.CountsOf(mesh));
+  }
+  EnableClipDistances(0);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  return ok;
 }
 
 const GlProgram* RenderDelegate::RelightProgram(const MaterialPrim& material,
@@ -593,6 +694,10 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     for (const MaterialRange& range : mesh->drawData().ranges) {
       if (!frame.materialIds.count(range.materialPath))
         frame.materialIds[range.materialPath] = nextId++;
+      if (OpacityOf(index, *mesh, range, request.bareLambert) == OpacityMode::Blend) {
+        frame.transparent = true;
+        continue;  // drawn after the edge field, which sees opaque surfaces only
+      }
       const MaterialPrim& material = index.MaterialFor(range.materialPath);
       if (material.usesEdgeField())
         widestEdge = std::max(widestEdge, material.EdgeWidthPixels(float(frame.internalHeight)));
@@ -620,8 +725,9 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
   bool allToon = !frame.materialIds.empty();
   for (const auto& [path, id] : frame.materialIds)
     allToon = allToon && !index.MaterialFor(path).IsLitSphere();
-  const bool relightable =
-      request.relight && !request.bareLambert && !request.edgeFieldReference && allToon;
+  // The capture holds one surface per pixel: a blended one over another is not relit.
+  const bool relightable = request.relight && !request.bareLambert && !request.edgeFieldReference &&
+                           allToon && !frame.transparent;
   const bool relight = relightable && !meshesChanged && capture_ && *capture_ == captureKey;
   frame.capture = !relight && relightable && index.OnlyLightsVaryOverTime() &&
                   frame.materialIds.size() <= kMaxCaptureSlots;
@@ -639,7 +745,7 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
     stats.AddTime("relight", FinishAndMeasure(start));
   } else if (frame.edgeField) {
     start = Clock::now();
-    if (!DrawGeometryBuffer(index, frame, &error)) return fail("g-buffer pass");
+    if (!DrawGeometryBuffer(index, frame, diag, stats, &error)) return fail("g-buffer pass");
     stats.passes.push_back("gbuffer");
     stats.AddTime("gbuffer", FinishAndMeasure(start));
 
@@ -671,6 +777,13 @@ bool RenderDelegate::Render(const RenderIndex& index, SceneDelegate& delegate,
       for (const auto& [path, slot] : frame.materialIds)
         if (!RelightProgram(index.MaterialFor(path), frame, &error)) return fail("relight pass");
     }
+  }
+
+  if (frame.transparent) {
+    start = Clock::now();
+    if (!DrawTransparent(index, frame, diag, stats, &error)) return fail("transparent pass");
+    stats.passes.push_back("transparent");
+    stats.AddTime("transparent", FinishAndMeasure(start));
   }
 
   if (frame.factor > 1) {

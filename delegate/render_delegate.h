@@ -2,8 +2,9 @@
 // The render delegate: owns the headless GL context and every GPU resource, and renders a
 // synced render index as one frame. The pass list is built per frame from what the prims
 // need: a g-buffer and the edge field only when a drawn material uses edge enhancement, a
-// resolve only when supersampling, extra targets only for requested AOVs, and for a frame in
-// which only lights changed just the relight pass (delegate/surface_capture.h).
+// transparent pass only when a blended material is drawn, a resolve only when supersampling,
+// extra targets only for requested AOVs, and for a frame in which only lights changed just the
+// relight pass (delegate/surface_capture.h).
 
 #include <map>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "delegate/render_stats.h"
 #include "delegate/shader_cache.h"
 #include "delegate/surface_capture.h"
+#include "shading/opacity.h"
 
 namespace hds {
 
@@ -54,14 +56,24 @@ class RenderDelegate {
   const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
                                FrameStats& stats, GpuFilter filter = GpuFilter::Trilinear,
                                bool repeat = true);
-  bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, std::string* error);
-  // Picks and binds the shading program of `material` for this frame (variant, textures,
-  // material and light uniforms); null with `error` when it cannot be built.
+  bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+                          FrameStats& stats, std::string* error);
+  // Adds the opacity defines of `material` drawn as `mode` (pass_opacity.glsl) and returns its
+  // opacity texture (null: none, or unreadable, and the constant alone applies).
+  const GpuTexture* OpacityVariant(const MaterialPrim& material, OpacityMode mode,
+                                   std::vector<std::string>* defines, Diagnostics& diag,
+                                   FrameStats& stats);
+  // Picks and binds the shading program of `material` drawn as `mode` for this frame (variant,
+  // textures, material and light uniforms); null with `error` when it cannot be built.
   const GlProgram* BindMaterial(const RenderIndex& index, const MaterialPrim& material,
                                 const FrameSetup& frame, Diagnostics& diag, FrameStats& stats,
-                                std::string* error);
+                                std::string* error, OpacityMode mode = OpacityMode::Opaque);
   bool DrawShading(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
                    FrameStats& stats, std::string* error);
+  // After the opaque shading: blended ranges back to front, "over" the color target, depth
+  // tested but not written (delegate/transparent_order.h).
+  bool DrawTransparent(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+                       FrameStats& stats, std::string* error);
   // The light-only frame: re-shades the kept surface capture (delegate/surface_capture.h).
   const GlProgram* RelightProgram(const MaterialPrim& material, const FrameSetup& frame,
                                   std::string* error);

@@ -14,9 +14,9 @@ namespace hds {
 namespace {
 
 // The primvars a draw vertex carries, besides points and normals.
-const DrawAttribute kPrimvarAttributes[] = {DrawAttribute::St, DrawAttribute::DiffuseOffset,
-                                            DrawAttribute::SpecularOffset,
-                                            DrawAttribute::DisplayColor};
+const DrawAttribute kPrimvarAttributes[] = {
+    DrawAttribute::St, DrawAttribute::DiffuseOffset, DrawAttribute::SpecularOffset,
+    DrawAttribute::DisplayColor, DrawAttribute::DisplayOpacity};
 
 bool NeedsChannel(Interpolation i) {
   return i == Interpolation::FaceVarying || i == Interpolation::Uniform;
@@ -354,6 +354,15 @@ void MeshPrim::SyncPrimvars(SceneDelegate& delegate) {
     } else if (!draw_.attributes[int(a)].empty()) {
       draw_.attributes[int(a)].clear();
       changed_ |= 1u << int(a);
+    }
+    if (a == DrawAttribute::DisplayOpacity) {
+      const std::vector<float>& values = draw_.attributes[int(a)];
+      const float constant = draw_.constant[int(a)].x;
+      translucentDisplayOpacity_ =
+          pv && (values.empty()
+                     ? constant < 1.0f
+                     : std::any_of(values.begin(), values.end(), [](float x) { return x < 1.0f; }));
+      if (!pv) draw_.constant[int(a)].x = 1.0f;
     }
   }
   if (authoredNormals_) {

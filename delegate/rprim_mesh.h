@@ -23,8 +23,8 @@ class MeshPrim {
   // bits it synced (a mesh that cannot be drawn, its topology invalid, leaves the others set).
   // `level` is the subdivision level this frame asks for (settings/--subdiv; the mesh's
   // stylized:refineLevel wins). `neededPrimvars` holds what the bound materials read (e.g.
-  // "st"); offsets, normals and displayColor are always read. `limitTessellation` > 0 draws by
-  // patch/limit evaluation instead (RefinerInput::limitTessellation; level unused).
+  // "st"); offsets, normals, displayColor and displayOpacity are always read. `limitTessellation` >
+  // 0 draws by patch/limit evaluation instead (RefinerInput::limitTessellation; level unused).
   void Sync(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats,
             int limitTessellation = 0);
 
@@ -54,6 +54,8 @@ class MeshPrim {
   // Object-space bounds of the refined points.
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
+  // A displayOpacity below 1 is authored: a material reading it draws this mesh transparent.
+  bool HasTranslucentDisplayOpacity() const { return translucentDisplayOpacity_; }
 
  private:
   void SyncAtLevel(SceneDelegate& delegate, int level, DirtyBits* dirtyBits, FrameStats& stats,
@@ -84,6 +86,7 @@ class MeshPrim {
   // channel order; fixed when the topology is built.
   std::vector<std::string> channelPrimvars_;
   bool authoredNormals_ = false;  // scheme none with normals: drawn as authored
+  bool translucentDisplayOpacity_ = false;
   MeshDrawData draw_;
   std::vector<int> triangleMaterial_;  // per refiner triangle: index into materialPaths_
   std::vector<std::string> materialPaths_;

@@ -11,6 +11,7 @@ MaterialPrim::MaterialPrim(std::string path) : path_(std::move(path)) {
   // as Hydra's fallback preview surface shows it.
   SurfaceLookInputs fallback;
   fallback.baseFromDisplayColor = true;
+  fallback.opacity.fromDisplayOpacity = true;
   material_.kind = StylizedMaterialKind::Toon;
   material_.toon = ToonLookOf(fallback);
   toonParams_ = ToShaderParams(material_.toon);
@@ -29,6 +30,8 @@ void MaterialPrim::Sync(SceneDelegate& delegate, DirtyBits* dirtyBits) {
                                    "material has no surface shader; the toon fallback is used");
     SurfaceLookInputs fallback;
     fallback.baseFromDisplayColor = true;
+    fallback.opacity.fromDisplayOpacity = true;
+    fallback.opacity.fromDisplayOpacity = true;
     material_.kind = StylizedMaterialKind::Toon;
     material_.toon = ToonLookOf(fallback);
   }
@@ -46,6 +49,16 @@ const char* MaterialPrim::fragmentShader() const {
 const std::string& MaterialPrim::diffuseTexture() const {
   static const std::string none;
   return IsLitSphere() ? none : material_.toon.diffuseTexture;
+}
+
+OpacityMode MaterialPrim::OpacityFor(bool translucentDisplayOpacity) const {
+  return IsLitSphere() ? OpacityMode::Opaque
+                       : ModeOf(material_.toon.opacity, translucentDisplayOpacity);
+}
+
+const SurfaceOpacity& MaterialPrim::opacity() const {
+  static const SurfaceOpacity opaque;
+  return IsLitSphere() ? opaque : material_.toon.opacity;
 }
 
 bool MaterialPrim::usesEdgeField() const {
@@ -85,6 +98,14 @@ void MaterialPrim::SetUniforms(const GlProgram& program,
   } else {
     SetToonUniforms(program, "uToon", toonParams_);
   }
+}
+
+void MaterialPrim::SetOpacityUniforms(const GlProgram& program) const {
+  const SurfaceOpacity& o = opacity();
+  program.SetUniform("uOpacity", o.constant);
+  program.SetUniform("uOpacityChannel", o.channel);
+  program.SetUniform("uOpacityPlacement", glm::vec4(o.stScale, o.stOffset));
+  program.SetUniform("uOpacityThreshold", o.threshold);
 }
 
 }  // namespace hds

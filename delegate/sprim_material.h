@@ -29,6 +29,10 @@ class MaterialPrim {
   bool useDisplayColor() const { return !IsLitSphere() && material_.toon.useDisplayColor; }
   const std::string& diffuseTexture() const;
   bool usesEdgeField() const;
+  // How a mesh draws this material (shading/opacity.h), given whether it authors a
+  // displayOpacity below 1; lit spheres are opaque.
+  OpacityMode OpacityFor(bool translucentDisplayOpacity) const;
+  const SurfaceOpacity& opacity() const;
   // Per-tone edge or detail threshold offsets (Eq. 5.8) are authored.
   bool usesToneEffects() const;
   // The edge field width in pixels for an image `imageHeight` lines high.
@@ -39,6 +43,8 @@ class MaterialPrim {
 
   // Material and light uniforms of the shading program.
   void SetUniforms(const GlProgram& program, const std::vector<sl::ShadingLight>& lights) const;
+  // pass_opacity.glsl's uniforms (the opacity variants of the shading and g-buffer programs).
+  void SetOpacityUniforms(const GlProgram& program) const;
 
  private:
   std::string path_;

@@ -1,5 +1,7 @@
-// The g-buffer for the edge field: view-space normal and depth, material id.
+// The g-buffer for the edge field: view-space normal and depth, material id. A cutout's cut
+// part is not written (HDS_ALPHA_CUTOUT, pass_opacity.glsl); blended surfaces are not drawn.
 #include "pass_surface_common.glsl"
+#include "pass_opacity.glsl"
 
 uniform float uMaterialId;
 
@@ -7,6 +9,9 @@ layout(location = 0) out vec4 oGeometry;  // xyz: view-space normal, w: view dep
 layout(location = 1) out float oMaterial;
 
 void main() {
+#ifdef HDS_ALPHA_CUTOUT
+  if (hdsCutAway(surfaceOpacity(), uOpacityThreshold)) discard;
+#endif
   vec3 viewNormal = normalize(mat3(uView) * surfaceNormal());
   float viewDepth = -(uView * vec4(vPosition, 1.0f)).z;
   oGeometry = vec4(viewNormal, max(viewDepth, 1.0e-30f));

@@ -6,15 +6,16 @@ layout(location = 2) in vec2 aSt;
 layout(location = 3) in float aDiffuseOffset;
 layout(location = 4) in float aSpecularOffset;
 layout(location = 5) in vec3 aDisplayColor;
+layout(location = 6) in float aDisplayOpacity;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;  // inverse transpose of uModel's upper 3×3
 uniform float uPrimId;       // AOV id: 1 + the prim's index in RenderResult::primPaths
 // Instanced draws (delegate/gpu_mesh.h GpuInstance, divisor 1) read model, normal matrix and
 // id per instance instead of the three uniforms above.
-layout(location = 6) in mat4 aInstanceModel;
-layout(location = 10) in mat3 aInstanceNormalMatrix;
-layout(location = 13) in float aInstanceId;
+layout(location = 7) in mat4 aInstanceModel;
+layout(location = 11) in mat3 aInstanceNormalMatrix;
+layout(location = 14) in float aInstanceId;
 uniform int uInstanced;
 uniform mat4 uViewProjection;
 uniform mat4 uView;  // eye-relative world space to camera space
@@ -29,6 +30,7 @@ out vec2 vSt;
 out float vDiffuseOffset;
 out float vSpecularOffset;
 out vec3 vDisplayColor;
+out float vDisplayOpacity;
 flat out float vPrimId;
 
 void main() {
@@ -47,6 +49,7 @@ void main() {
   vDiffuseOffset = aDiffuseOffset;
   vSpecularOffset = aSpecularOffset;
   vDisplayColor = aDisplayColor;
+  vDisplayOpacity = aDisplayOpacity;
   gl_Position = uViewProjection * world;
   const vec4 cameraSpace = uView * world;
   for (int i = 0; i < 8; ++i) gl_ClipDistance[i] = dot(uClipPlanes[i], cameraSpace);

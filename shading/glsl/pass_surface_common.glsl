@@ -11,6 +11,7 @@ in vec2 vSt;
 in float vDiffuseOffset;
 in float vSpecularOffset;
 in vec3 vDisplayColor;
+in float vDisplayOpacity;
 
 vec3 surfaceViewVector() { return surfaceViewVectorAt(vPosition); }
 

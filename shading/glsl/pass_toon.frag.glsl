@@ -1,9 +1,12 @@
 // The StylizedToon shading pass: the mesh's surface shaded by pass_toon_shade.glsl.
 // Variant defines besides the shading's own: HDS_EDGE_FIELD (E from the edge pass),
 // HDS_DIFFUSE_TEXTURE, HDS_DISPLAY_COLOR (the material is tinted by the prim's displayColor),
-// HDS_AOVS, and HDS_SURFACE_CAPTURE (keep what the relight pass needs, from color attachment
-// HDS_CAPTURE_LOCATION on: delegate/surface_capture.h).
+// HDS_AOVS, HDS_SURFACE_CAPTURE (keep what the relight pass needs, from color attachment
+// HDS_CAPTURE_LOCATION on: delegate/surface_capture.h), and the opacity ones of
+// pass_opacity.glsl: a cutout discards what lies below its threshold, a blended surface writes
+// its opacity as alpha for the transparent pass's "over".
 #include "pass_surface_common.glsl"
+#include "pass_opacity.glsl"
 #include "pass_toon_shade.glsl"
 
 flat in float vPrimId;  // AOV id (pass_mesh.vert.glsl)
@@ -29,6 +32,14 @@ layout(location = HDS_CAPTURE_LOCATION + 3) out float oCaptureDetail;  // D
 #endif
 
 void main() {
+  float alpha = 1.0f;
+#ifdef HDS_OPACITY
+#ifdef HDS_ALPHA_CUTOUT
+  if (hdsCutAway(surfaceOpacity(), uOpacityThreshold)) discard;
+#else
+  alpha = surfaceOpacity();
+#endif
+#endif
   ToonSurface s;
   s.P = vPosition;
   s.N = surfaceNormal();
@@ -49,9 +60,15 @@ void main() {
 #endif
 #ifdef HDS_DIFFUSE_TEXTURE
   // Textures are uploaded bottom row first (shading/texture.h), so st samples them directly.
-  tint *= texture(uDiffuseTexture, hdsPlacedSt(vSt, uToon.diffuseStPlacement)).rgb;
+  vec4 texel = texture(uDiffuseTexture, hdsPlacedSt(vSt, uToon.diffuseStPlacement));
+#ifdef HDS_OPACITY
+  // Texels hold associated alpha (shading/texture.h): what shows of a see-through surface is
+  // the colour itself, its coverage is the opacity.
+  if (texel.a > 0.0f) texel.rgb /= texel.a;
 #endif
-  oColor = finiteOrZero(vec4(toonShade(s, tint), 1.0f));
+  tint *= texel.rgb;
+#endif
+  oColor = finiteOrZero(vec4(toonShade(s, tint), alpha));
 #ifdef HDS_AOVS
   oNormal = finiteOrZero(vec4(s.N, 0.0f));
   oPosition = finiteOrZero(vec4(vPosition, -(uView * vec4(vPosition, 1.0f)).z));

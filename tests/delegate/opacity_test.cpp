@@ -1,7 +1,8 @@
 // Opacity on pixels (shading/opacity.h): a cutout card shows the ground through its cut part in
 // the color and every AOV, a blended quad is its toon colour "over" what is behind it, blended
-// quads composite back to front, glTF's MASK and BLEND do as UsdPreviewSurface does, and a
-// stage without a transparent material runs the passes it ran before.
+// quads composite back to front, MaterialX surfaces and glTF's MASK and BLEND do as
+// UsdPreviewSurface does, and a stage without a transparent material runs the passes it ran
+// before.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -154,6 +155,12 @@ TEST(Opacity, HalfOpaqueQuadIsItsToneOverTheGround) {
                                  Preview("Card",
                                          "    color3f inputs:diffuseColor = (1, 0, 0)\n"
                                          "    float inputs:opacity = 0.5\n"));
+  RenderRequest supersampled = Request();
+  supersampled.supersample = 2;
+  const RenderedFrame s = Render(usda, supersampled);
+  EXPECT_EQ(s.stats.passes, (Passes{"shade", "transparent", "resolve"}));
+  ExpectColor(s.result, 32, 32, sl::hdsOver(kRed, 0.5f, kGround), "blended, supersampled");
+
   const RenderedFrame f = Render(usda, Request(true));
   EXPECT_EQ(f.stats.passes, (Passes{"shade", "transparent"}));
   ExpectColor(f.result, 32, 32, sl::hdsOver(kRed, 0.5f, kGround), "blended");
@@ -191,6 +198,20 @@ TEST(Opacity, OverTheBackgroundTheAlphaIsTheOpacity) {
   const glm::vec4 p = Pixel(Render(usda, Request()).result, 32, 32);
   EXPECT_NEAR(p.a, 0.25f, 1e-3f);
   EXPECT_NEAR(p.r, 0.25f * kRed.r, 1e-3f);  // associated alpha, as the image writer expects
+}
+
+TEST(Opacity, MaterialXSurfacesBlendByTheirOpacity) {
+  const std::string usda =
+      "#usda 1.0\n(\n  upAxis = \"Y\"\n)\ndef Xform \"World\" {\n" + OrthoCamera(2.0) +
+      Quad("Ground", -1.5, 1.5, -1.5, 1.5, -1.0, Bound("Ground")) +
+      Quad("A", -1, 0, -1, 1, 0.0, Bound("Red")) + Quad("B", 0, 1, -1, 1, 0.0, Bound("Green")) +
+      "def Scope \"Looks\" (\n  references = @" + kDir +
+      "/looks.mtlx@</MaterialX/Materials>\n) {\n" +
+      Preview("Ground", "    color3f inputs:diffuseColor = (0, 0, 1)\n") + "}\n}\n";
+  const RenderedFrame f = Render(usda, Request());
+  EXPECT_EQ(f.stats.passes, (Passes{"shade", "transparent"}));
+  ExpectColor(f.result, 16, 32, sl::hdsOver(kRed, 0.5f, kGround), "standard_surface");
+  ExpectColor(f.result, 48, 32, sl::hdsOver(kGreen, 0.5f, kGround), "open_pbr_surface");
 }
 
 TEST(Opacity, DisplayOpacityOfAnUnboundPrimBlends) {

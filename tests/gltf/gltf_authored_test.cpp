@@ -1,5 +1,6 @@
 // stages/gltf/shade_offset.gltf (written by stages/gltf/make_shade_offset.py): stylized offsets
-// from custom attributes, interleaved and normalized accessors, subdivision tags, lights.
+// from custom attributes, interleaved and normalized accessors, subdivision tags, lights; and
+// tests/delegate/opacity/alpha_modes.gltf's alpha modes.
 
 #include <cmath>
 
@@ -86,6 +87,27 @@ TEST(GltfAuthored, MaterialBindsAPreviewSurfaceWithTheBaseColor) {
   ASSERT_TRUE(surface);
   EXPECT_EQ(Prop(surface, "info:id")->defaultValue->AsString(), "UsdPreviewSurface");
   ExpectFloats(Prop(surface, "inputs:diffuseColor")->defaultValue->numbers(), {0.8, 0.4, 0.2}, 0.0);
+}
+
+TEST(GltfAuthored, AlphaModesBecomeOpacityAndThreshold) {
+  // tests/delegate/opacity/alpha_modes.gltf: OPAQUE with an alpha of 0.25, MASK with a texture,
+  // BLEND with an alpha of 0.5.
+  Diagnostics diag;
+  std::shared_ptr<Layer> layer =
+      ReadGltfLayer(std::string(HDS_SOURCE_DIR) + "/tests/delegate/opacity/alpha_modes.gltf", diag);
+  ASSERT_TRUE(layer) << DiagText(diag);
+  EXPECT_TRUE(diag.All().empty()) << DiagText(diag);
+  auto surface = [&](const std::string& material) {
+    return PrimAt(*layer, "/alpha_modes/Materials/" + material + "/PreviewSurface");
+  };
+  ASSERT_TRUE(surface("Ground") && surface("Mask") && surface("Blend"));
+  EXPECT_EQ(Prop(surface("Ground"), "inputs:opacity")->defaultValue->AsDouble(), 1.0);
+  EXPECT_FALSE(Prop(surface("Ground"), "inputs:opacityThreshold"));
+  EXPECT_EQ(Prop(surface("Mask"), "inputs:opacityThreshold")->defaultValue->AsDouble(), 0.5);
+  EXPECT_EQ(Prop(surface("Mask"), "inputs:opacity")->connections.explicitItems,
+            std::vector<std::string>{"/alpha_modes/Materials/Mask/BaseColorTexture.outputs:a"});
+  EXPECT_EQ(Prop(surface("Blend"), "inputs:opacity")->defaultValue->AsDouble(), 0.5);
+  EXPECT_FALSE(Prop(surface("Blend"), "inputs:opacityThreshold"));
 }
 
 TEST(GltfAuthored, DirectionalAndSpotLights) {

@@ -5,7 +5,9 @@
 // A later frame in which nothing but lights changed re-shades that capture with the new lights
 // (pass_toon_relight.frag.glsl, one fullscreen run per material) instead of drawing the meshes,
 // the g-buffer and the edge field again. The pixels are the forward pass's: same inputs, same
-// shading code (pass_toon_shade.glsl).
+// shading code (pass_toon_shade.glsl). A cutout's discarded fragments leave the surface behind
+// it in the capture; a frame that draws a blended surface (two surfaces in one pixel) keeps no
+// capture and is drawn every time.
 
 #include <cstddef>
 #include <cstdint>

@@ -46,6 +46,30 @@ RenderRequest Request(int w, int h) {
 
 // --- Camera clippingPlanes --------------------------------------------------------------------
 
+// Without a camera the frame fits what is drawn (RenderIndex::ComputeBounds): a guide prim
+// far away, not drawn by default, does not shrink the drawn sphere to a dot.
+TEST(Fidelity, FramingWithoutACameraFitsOnlyTheDrawnPrims) {
+  const std::string sphere = UvSphereMesh("Ball", 16, 8);
+  const std::string guide = "def Xform \"Far\" {\n  uniform token purpose = \"guide\"\n"
+                            "  double3 xformOp:translate = (50, 0, 0)\n"
+                            "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n" +
+                            UvSphereMesh("Helper", 16, 8) + "}\n";
+  RenderRequest request;
+  request.resolution = glm::ivec2(64, 64);
+  int covered[2] = {0, 0};
+  for (int withGuide = 0; withGuide < 2; ++withGuide) {
+    Diagnostics diag;
+    auto stage = StageRender::FromText(
+        "#usda 1.0\ndef Xform \"World\" {\n" + sphere + (withGuide ? guide : "") + "}\n", diag);
+    ASSERT_TRUE(stage);
+    RenderedFrame f;
+    ASSERT_TRUE(stage->Render(0, request, &f));
+    covered[withGuide] = Covered(f.result);
+  }
+  EXPECT_GT(covered[0], 64 * 64 / 6);  // the box's bounding sphere fills the view
+  EXPECT_EQ(covered[1], covered[0]);
+}
+
 TEST(Fidelity, ClippingPlaneKeepsOnlyTheRightHalfOfTheQuad) {
   Diagnostics diag;
   auto stage = StageRender::FromFile(kStages + "clipping_planes.usda", diag);

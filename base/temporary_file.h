@@ -1,7 +1,7 @@
 #pragma once
 // Files written atomically: to a temporary file beside the target, renamed over it only once
 // complete, so an interrupted or failed write never leaves a partial file or destroys what was
-// there (image outputs: delegate/image_writer.h, generated maps: shading/texture.h).
+// there (image outputs: tools/image_writer.h, generated maps: shading/texture.h).
 
 #include <cstddef>
 #include <string>

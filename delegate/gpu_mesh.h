@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "delegate/gl_buffer.h"
 #include "delegate/mesh_draw_data.h"
 
 namespace hds {
@@ -27,8 +28,7 @@ constexpr int kInstanceAttribute = int(DrawAttribute::Count);
 
 class GpuMesh {
  public:
-  GpuMesh();
-  ~GpuMesh();
+  GpuMesh() = default;
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
 
@@ -45,12 +45,11 @@ class GpuMesh {
                      uint32_t instanceCount) const;
 
  private:
-  GLuint vao_ = 0;
-  GLuint buffers_[int(DrawAttribute::Count)] = {};
-  size_t sizes_[int(DrawAttribute::Count)] = {};
-  GLuint indexBuffer_ = 0;
-  size_t indexSize_ = 0;
-  GLuint instanceBuffer_ = 0;
+  GlVertexArray vao_;
+  GlBuffer buffers_[int(DrawAttribute::Count)];
+  GlBuffer indexBuffer_;
+  GlBuffer instanceBuffer_;
+  bool instancesBound_ = false;         // the instance attributes are set up
   std::vector<GpuInstance> instances_;  // as uploaded
 };
 

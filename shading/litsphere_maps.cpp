@@ -163,7 +163,7 @@ std::vector<GeneratedImage> GenerateShippedMaps(int size) {
 bool WriteShippedMaps(const std::string& dir, int size, Diagnostics& diag) {
   bool ok = true;
   for (const GeneratedImage& img : GenerateShippedMaps(size)) {
-    ok = WriteImage(dir + "/" + img.fileName, img.width, img.height, img.channels, img.pixels,
+    ok = WriteTextureImage(dir + "/" + img.fileName, img.width, img.height, img.channels, img.pixels,
                     diag) &&
          ok;
   }

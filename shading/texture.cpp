@@ -285,7 +285,7 @@ glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, 
   return Lerp(SampleBilinear(l0, st, wrap), SampleBilinear(l1, st, wrap), l - l0);
 }
 
-bool WriteImage(const std::string& path, int width, int height, int channels,
+bool WriteTextureImage(const std::string& path, int width, int height, int channels,
                 const std::vector<float>& texels, Diagnostics& diag) {
   SourceLocation where{path, 0, 0, ""};
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";

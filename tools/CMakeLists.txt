@@ -17,6 +17,13 @@ add_library(hds_quality STATIC ${CMAKE_CURRENT_SOURCE_DIR}/quality/quality_prese
             ${HDS_PRESETS_EMBED})
 target_link_libraries(hds_quality PUBLIC hds_delegate PRIVATE nlohmann_json::nlohmann_json)
 
+# Frame output shared with the tests: image files (OIIO, atomic) and frame specs/patterns.
+set(HDS_OUTPUT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/image_writer.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp)
+list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_OUTPUT_SOURCES})
+add_library(hds_output STATIC ${HDS_OUTPUT_SOURCES})
+target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO)
+
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
 target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(hdstylized PRIVATE hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)
+target_link_libraries(hdstylized PRIVATE hds_output hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)

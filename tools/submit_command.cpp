@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "delegate/frame_spec.h"
-#include "delegate/image_writer.h"
+#include "tools/frame_spec.h"
+#include "tools/image_writer.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
 #include "base/temporary_file.h"

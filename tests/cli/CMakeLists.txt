@@ -6,7 +6,7 @@ target_compile_definitions(hds_cli_runner PRIVATE HDS_BINARY_DIR="${CMAKE_BINARY
 # Runs build/bin/hdstylized as a child process: the malformed-stage corpus and the options.
 hds_add_test(cli_tests
   SOURCES cli_test.cpp
-  LIBS hds_cli_runner hds_delegate nlohmann_json::nlohmann_json
+  LIBS hds_cli_runner hds_output hds_delegate nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_tests hdstylized)
 
@@ -20,7 +20,7 @@ add_dependencies(cli_quality_tests hdstylized)
 # render --strict: what stops a pipeline's render, and when.
 hds_add_test(cli_strict_tests
   SOURCES strict_test.cpp
-  LIBS hds_cli_runner hds_delegate
+  LIBS hds_cli_runner hds_output hds_delegate
   LABELS cli)
 add_dependencies(cli_strict_tests hdstylized)
 
@@ -28,20 +28,20 @@ add_dependencies(cli_strict_tests hdstylized)
 # clear message; stages in tests/cli/hostile/.
 hds_add_test(hostile_input_tests
   SOURCES hostile_input_test.cpp
-  LIBS hds_cli_runner hds_delegate
+  LIBS hds_cli_runner hds_output hds_delegate
   LABELS cli)
 add_dependencies(hostile_input_tests hdstylized)
 
 # Outputs: full disks, outputs that are inputs, checks before rendering, interrupts.
 hds_add_test(cli_output_tests
   SOURCES full_disk_test.cpp output_checks_test.cpp interrupt_test.cpp
-  LIBS hds_cli_runner hds_delegate
+  LIBS hds_cli_runner hds_output hds_delegate
   LABELS cli)
 add_dependencies(cli_output_tests hdstylized)
 
 # Instancing: bad PointInstancer input, --stats and the id AOV's instance names.
 hds_add_test(cli_instancing_tests
   SOURCES instancing_input_test.cpp
-  LIBS hds_cli_runner hds_delegate nlohmann_json::nlohmann_json
+  LIBS hds_cli_runner hds_output hds_delegate nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_instancing_tests hdstylized)

@@ -17,7 +17,7 @@
 #include <tuple>
 #include <vector>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
 
 namespace fs = std::filesystem;

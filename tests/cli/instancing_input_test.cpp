@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
 
 namespace {

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
 
 namespace hds::test {

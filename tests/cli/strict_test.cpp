@@ -3,7 +3,7 @@
 // complete) when found there. Without --strict the same stages warn, render and exit 0.
 #include <gtest/gtest.h>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
 
 namespace hds::test {

@@ -4,5 +4,5 @@ hds_add_test(delegate_tests
           shader_variant_test.cpp relight_test.cpp aov_test.cpp fidelity_test.cpp
           default_lights_test.cpp surface_look_test.cpp mtlx_look_test.cpp
           instancing_test.cpp session_edit_test.cpp opacity_test.cpp
-  LIBS hds_delegate hds_shading hds_schemas
+  LIBS hds_output hds_delegate hds_shading hds_schemas
   LABELS render)

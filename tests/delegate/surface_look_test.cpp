@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "look_test_util.h"
 
 namespace hds::test {

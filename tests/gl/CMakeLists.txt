@@ -15,11 +15,11 @@ hds_add_test(gl_context_tests
 # OpenImageIO pulls in ~260 shared libraries (seconds per process on a busy machine), so the
 # frame-spec tests, which need none of them, have their own binary.
 hds_add_test(gl_output_tests
-  SOURCES image_writer_test.cpp ${CMAKE_SOURCE_DIR}/delegate/image_writer.cpp
+  SOURCES image_writer_test.cpp ${CMAKE_SOURCE_DIR}/tools/image_writer.cpp
           ${CMAKE_SOURCE_DIR}/base/temporary_file.cpp
   LIBS OpenImageIO::OpenImageIO
   LABELS gl)
 
 hds_add_test(gl_frame_spec_tests
-  SOURCES frame_spec_test.cpp ${CMAKE_SOURCE_DIR}/delegate/frame_spec.cpp
+  SOURCES frame_spec_test.cpp ${CMAKE_SOURCE_DIR}/tools/frame_spec.cpp
   LABELS gl)

@@ -1,5 +1,5 @@
 // --frames spellings and frame-numbered output paths.
-#include "delegate/frame_spec.h"
+#include "tools/frame_spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Frame output: EXR channels by name with exact values, sRGB 8-bit formats, atomic writes.
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 
 #include <gtest/gtest.h>
 #include <sys/fsuid.h>

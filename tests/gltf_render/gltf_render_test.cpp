@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 #include "tests/delegate/render_fixture.h"
 #include "tests/gltf/gltf_sample_files.h"
 

@@ -50,7 +50,7 @@ std::string WriteMap(const std::string& name, int size,
     }
   const std::string path = (TempDir() / (name + ".exr")).string();
   Diagnostics diag;
-  EXPECT_TRUE(WriteImage(path, size, size, 4, texels, diag)) << Messages(diag);
+  EXPECT_TRUE(WriteTextureImage(path, size, size, 4, texels, diag)) << Messages(diag);
   return path;
 }
 

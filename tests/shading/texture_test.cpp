@@ -150,7 +150,7 @@ TEST(Texture, WriteImageRoundTripsStraightAlpha) {
   std::string path = test::TempDir("texrt") + "/a.png";
   Diagnostics diag;
   // Straight alpha 0.5 of white over... stored as written; read back associated (0.5 white).
-  ASSERT_TRUE(WriteImage(path, 1, 1, 4, {1.0f, 1.0f, 1.0f, 0.5f}, diag));
+  ASSERT_TRUE(WriteTextureImage(path, 1, 1, 4, {1.0f, 1.0f, 1.0f, 0.5f}, diag));
   auto tex = Texture::Load(path, TextureRole::Data, diag);
   ASSERT_TRUE(tex);
   glm::vec4 c = tex->Fetch(0, 0, 0);
@@ -164,12 +164,12 @@ TEST(Texture, FailedWriteKeepsTheExistingFileAndLeavesNoTemporary) {
   const std::string dir = test::TempDir("texatomic");
   const std::string path = dir + "/map.png";
   Diagnostics diag;
-  ASSERT_TRUE(WriteImage(path, 2, 1, 1, {0.0f, 1.0f}, diag));
-  EXPECT_FALSE(WriteImage(path, 2, 1, 1, {0.5f}, diag));  // one value short
+  ASSERT_TRUE(WriteTextureImage(path, 2, 1, 1, {0.0f, 1.0f}, diag));
+  EXPECT_FALSE(WriteTextureImage(path, 2, 1, 1, {0.5f}, diag));  // one value short
   ASSERT_TRUE(diag.HasErrors());
   EXPECT_EQ(diag.Errors().back().where.file, path);
   EXPECT_NE(diag.Errors().back().message.find("does not match"), std::string::npos);
-  EXPECT_FALSE(WriteImage(dir + "/map.unknownformat", 2, 1, 1, {0.5f, 0.5f}, diag));
+  EXPECT_FALSE(WriteTextureImage(dir + "/map.unknownformat", 2, 1, 1, {0.5f, 0.5f}, diag));
   auto tex = Texture::Load(path, TextureRole::Data, diag);
   ASSERT_TRUE(tex);
   EXPECT_EQ(tex->Fetch(0, 0, 0).x, 0.0f);

@@ -1,4 +1,4 @@
-#include "delegate/frame_spec.h"
+#include "tools/frame_spec.h"
 
 #include <algorithm>
 #include <cctype>

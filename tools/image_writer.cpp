@@ -1,4 +1,4 @@
-#include "delegate/image_writer.h"
+#include "tools/image_writer.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/half.h>

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <new>
 
+#include "delegate/aov.h"
 #include "delegate/default_lights.h"
 #include "delegate/finite_values.h"
 #include "delegate/material_prim.h"
@@ -595,7 +596,7 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
   };
   size(result->normal, frame.aovNormal, 3 * n);
   size(result->depth, frame.aovPosition, n);
-  size(result->position, request.wantPosition, 3 * n);
+  size(result->position, request.Wants("position"), 3 * n);
   if (!source.ReadPixels(0, GL_RGBA, GL_FLOAT, &result->color, error)) return false;
   if (frame.aovNormal) {
     if (!source.ReadPixels(1, GL_RGBA, GL_FLOAT, &readNormal_, error)) return false;
@@ -606,7 +607,7 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
     if (!source.ReadPixels(2, GL_RGBA, GL_FLOAT, &readPosition_, error)) return false;
     for (size_t i = 0; i < n; ++i) {
       result->depth[i] = readPosition_[4 * i + 3];
-      if (request.wantPosition)
+      if (request.Wants("position"))
         for (int c = 0; c < 3; ++c)  // drawn relative to the eye
           result->position[3 * i + c] = float(double(readPosition_[4 * i + c]) + frame.eye[c]);
     }
@@ -637,9 +638,14 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
       std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
   frame.internalWidth = frame.width * frame.factor;
   frame.internalHeight = frame.height * frame.factor;
-  frame.aovNormal = request.wantNormal;
-  frame.aovPosition = request.wantDepth || request.wantPosition;
-  frame.aovId = request.wantId;
+  for (const std::string& aov : request.aovs)
+    if (!FindAov(aov) || aov == "color") {
+      diag.Error({}, "unknown AOV '" + aov + "' (" + AovNames() + ")");
+      return false;
+    }
+  frame.aovNormal = request.Wants("normal");
+  frame.aovPosition = request.Wants("depth") || request.Wants("position");
+  frame.aovId = request.Wants("id");
   frame.edgeSettings = settings.edge;
 
   std::string contextError;

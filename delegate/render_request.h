@@ -2,6 +2,7 @@
 // What a frame is asked to produce, and what it produced.
 
 #include <glm/glm.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ struct RenderRequest {
   // How the camera's aperture meets an image of another aspect (usdrecord: matchVertically).
   WindowPolicy windowPolicy = WindowPolicy::MatchVertically;
   int supersample = 0;  // 0: the render settings' value (N gives N×N)
-  bool wantDepth = false, wantNormal = false, wantId = false, wantPosition = false;
+  // AOVs wanted besides color, by name (delegate/aov.h): "depth", "normal", "id", "position".
+  std::set<std::string> aovs;
   EdgeFieldMethod edgeMethod = EdgeFieldMethod::Exact;
   int edgeSamples = 0;  // 0: the render settings' stylized:edge:samples (sparse method)
   ColorPrecision precision = ColorPrecision::Float32;
@@ -42,9 +44,17 @@ struct RenderRequest {
   bool relight = true;
   // The camera key and fill lights of delegate/default_lights.h (`--default-lights`).
   DefaultLightsMode defaultLights = DefaultLightsMode::Auto;
+
+  bool Wants(const std::string& aov) const { return aov == "color" || aovs.count(aov) > 0; }
+  void SetAov(const std::string& aov, bool wanted = true) {
+    if (wanted)
+      aovs.insert(aov);
+    else
+      aovs.erase(aov);
+  }
 };
 
-// AOVs of one frame, rows top-down, linear color.
+// AOVs of one frame, rows top-down, linear color; what each holds: delegate/aov.h.
 struct RenderResult {
   int width = 0, height = 0;
   std::vector<float> color;     // RGBA
@@ -56,6 +66,9 @@ struct RenderResult {
   // use it (their screen rectangle grown by the field's reach), "nothing in reach" elsewhere.
   std::vector<float> edgeDistance;
   std::vector<std::string> primPaths;
+
+  // The values of the AOV named `name` (interleaved components); null for an unknown name.
+  const std::vector<float>* Values(const std::string& name) const;
 };
 
 }  // namespace hds

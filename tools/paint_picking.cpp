@@ -34,7 +34,8 @@ bool PickCenterline(const std::shared_ptr<Stage>& stage, const Stroke& stroke, i
   request.resolution = glm::ivec2(stroke.screen.width, stroke.screen.height);
   request.cameraPath = stroke.screen.camera;
   request.supersample = 1;  // the AOVs of the pixel itself, not of a sub-sample
-  request.wantId = request.wantPosition = true;
+  request.SetAov("id");
+  request.SetAov("position");
   RenderResult result;
   if (!session.Render(time, request, stats, &result)) {
     const Diagnostics& diag = session.diagnostics();

@@ -12,8 +12,7 @@
 #include "base/interrupt.h"
 #include "base/memory_budget.h"
 #include "base/temporary_file.h"
-#include "tools/frame_spec.h"
-#include "tools/image_writer.h"
+#include "delegate/aov.h"
 #include "delegate/render_session.h"
 #include "schemas/render_settings.h"
 #include "schemas/stage.h"
@@ -21,6 +20,8 @@
 #include "schemas/stage_open.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/frame_spec.h"
+#include "tools/image_writer.h"
 #include "tools/output_targets.h"
 #include "tools/quality/quality_preset.h"
 #include "tools/startup_stats.h"
@@ -157,11 +158,9 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
       std::string v;
       if (!args.Value(&v)) return false;
       o->aovs = SplitList(v);
-      if (o->aovs.empty())
-        return args.Fail("--aov expects one or more of color, depth, normal, id, position");
+      if (o->aovs.empty()) return args.Fail("--aov expects one or more of " + AovNames());
       for (const std::string& aov : o->aovs)
-        if (aov != "color" && aov != "depth" && aov != "normal" && aov != "id" && aov != "position")
-          return args.Fail("unknown AOV '" + aov + "' (color, depth, normal, id, position)");
+        if (!FindAov(aov)) return args.Fail("unknown AOV '" + aov + "' (" + AovNames() + ")");
     } else if (a == "--strict") {
       o->strict = true;
     } else if (a == "--skip-existing") {
@@ -236,10 +235,7 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
         return args.Fail("--aov " + aov + ": '" + o->output +
                          "' holds the color only; write AOVs to an .exr output");
   for (const std::string& aov : o->aovs) {
-    o->request.wantDepth |= aov == "depth";
-    o->request.wantNormal |= aov == "normal";
-    o->request.wantId |= aov == "id";
-    o->request.wantPosition |= aov == "position";
+    if (aov != "color") o->request.SetAov(aov);
   }
   o->request.cameraPath = o->camera;
   return true;
@@ -312,25 +308,18 @@ ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>&
   layers.width = r.width;
   layers.height = r.height;
   for (const std::string& aov : aovs) {
+    const AovDescriptor* descriptor = FindAov(aov);  // names were checked when parsed
+    const std::vector<float>* values = r.Values(aov);
+    if (!descriptor || !values) continue;
     ImageLayer layer;
     layer.name = aov;
-    if (aov == "color") {
-      layer.channels = {"R", "G", "B", "A"};
-      layer.values = r.color;
-    } else if (aov == "depth") {
-      layer.channels = {"Z"};
-      layer.values = r.depth;
-    } else if (aov == "normal") {
-      layer.channels = {"N.X", "N.Y", "N.Z"};
-      layer.values = r.normal;
-    } else if (aov == "position") {
-      layer.channels = {"P.X", "P.Y", "P.Z"};
-      layer.values = r.position;
-    } else if (aov == "id") {
-      layer.channels = {"id"};
-      layer.storage = ChannelStorage::Uint;
-      layer.uintValues.reserve(r.id.size());
-      for (float v : r.id) layer.uintValues.push_back(uint32_t(v + 0.5f));
+    layer.channels = descriptor->channels;
+    if (descriptor->storage == AovStorage::Uint) {
+      layer.storage = ChannelStorage::Uint;  // ids: exact above 2^24
+      layer.uintValues.reserve(values->size());
+      for (float v : *values) layer.uintValues.push_back(uint32_t(v + 0.5f));
+    } else {
+      layer.values = *values;
     }
     layers.layers.push_back(std::move(layer));
   }

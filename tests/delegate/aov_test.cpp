@@ -1,5 +1,7 @@
 // AOVs: each requested alone is drawn and read back exactly as when all are requested, and
 // what was not requested comes back empty (the shading pass draws only the requested targets).
+#include "delegate/aov.h"
+
 #include <gtest/gtest.h>
 
 #include "tests/delegate/render_fixture.h"
@@ -18,11 +20,29 @@ RenderRequest Request(int supersample, const AovCase& c) {
   RenderRequest r;
   r.resolution = glm::ivec2(96, 54);
   r.supersample = supersample;
-  r.wantDepth = c.depth;
-  r.wantNormal = c.normal;
-  r.wantId = c.id;
-  r.wantPosition = c.position;
+  r.SetAov("depth", c.depth);
+  r.SetAov("normal", c.normal);
+  r.SetAov("id", c.id);
+  r.SetAov("position", c.position);
   return r;
+}
+
+// AOVs are asked for by name (delegate/aov.h); a name that is none is an error, not an empty
+// buffer.
+TEST(Aov, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
+  Diagnostics diag;
+  auto stage = StageRender::FromFile(HDS_SOURCE_DIR "/stages/edge_cube.usda", diag);
+  ASSERT_TRUE(stage);
+  RenderRequest request;
+  request.resolution = glm::ivec2(32, 32);
+  request.SetAov("albedo");
+  RenderedFrame f;
+  EXPECT_FALSE(stage->Render(stage->startTime(), request, &f));
+  ASSERT_TRUE(stage->diagnostics().HasErrors());
+  EXPECT_EQ(stage->diagnostics().Errors().back().message,
+            "unknown AOV 'albedo' (color, depth, normal, id, position)");
+  EXPECT_EQ(FindAov("id")->storage, AovStorage::Uint);
+  EXPECT_EQ(FindAov("normal")->channels, (std::vector<std::string>{"N.X", "N.Y", "N.Z"}));
 }
 
 TEST_P(AovAlone, MatchesTheFullSetAndLeavesTheOthersEmpty) {

@@ -75,7 +75,7 @@ TEST(Fidelity, ClippingPlaneKeepsOnlyTheRightHalfOfTheQuad) {
   auto stage = StageRender::FromFile(kStages + "clipping_planes.usda", diag);
   ASSERT_TRUE(stage) << Messages(diag);
   RenderRequest request = Request(64, 64);
-  request.wantId = true;  // the id AOV comes from the same pass: it must be clipped too
+  request.SetAov("id");  // the id AOV comes from the same pass: it must be clipped too
   RenderedFrame f;
   ASSERT_TRUE(stage->Render(stage->startTime(), request, &f)) << Messages(stage->diagnostics());
   EXPECT_EQ(CoveredColumns(f.result, 0, 32), 0);

@@ -27,7 +27,10 @@ RenderRequest Request(int supersample = 1) {
   RenderRequest r;
   r.resolution = glm::ivec2(160, 96);
   r.supersample = supersample;
-  r.wantDepth = r.wantNormal = r.wantId = r.wantPosition = true;
+  r.SetAov("depth");
+  r.SetAov("normal");
+  r.SetAov("id");
+  r.SetAov("position");
   return r;
 }
 

@@ -67,7 +67,8 @@ RenderRequest Request(bool aovs = false) {
   r.resolution = glm::ivec2(kRes);
   r.supersample = 1;
   r.defaultLights = DefaultLightsMode::Off;
-  r.wantId = r.wantDepth = aovs;
+  r.SetAov("id", aovs);
+  r.SetAov("depth", aovs);
   return r;
 }
 

@@ -74,7 +74,9 @@ TEST(Relight, AovsSupersamplingAndEdgeFieldMatchDrawnFrames) {
   // changes nothing but is still a frame to render: relit, without g-buffer and edge field.
   RenderRequest request = Request(true, glm::ivec2(96, 64));
   request.supersample = 2;
-  request.wantDepth = request.wantNormal = request.wantId = true;
+  request.SetAov("depth");
+  request.SetAov("normal");
+  request.SetAov("id");
   RenderRequest reference = request;
   reference.relight = false;
   RenderedFrame relit1, relit2, drawn;
@@ -126,13 +128,13 @@ TEST(Relight, AnyChangeButLightsDrawsAgain) {
   EXPECT_EQ(f.stats.passes, Passes{"shade"});  // the Lambert frame replaced the capture
   // Another set of AOVs: drawn (only the requested AOV targets were drawn and kept).
   RenderRequest depth = Request(true, glm::ivec2(96, 54));
-  depth.wantDepth = true;
+  depth.SetAov("depth");
   ASSERT_TRUE(a->Render(8, depth, &f));
   EXPECT_EQ(f.stats.passes, Passes{"shade"});
   ASSERT_TRUE(a->Render(9, depth, &f));
   EXPECT_EQ(f.stats.passes, Passes{"relight"});
   RenderRequest id = Request(true, glm::ivec2(96, 54));
-  id.wantId = true;
+  id.SetAov("id");
   ASSERT_TRUE(a->Render(10, id, &f));
   EXPECT_EQ(f.stats.passes, Passes{"shade"});
 }

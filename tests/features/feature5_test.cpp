@@ -257,7 +257,8 @@ SweepSteps Sweep(bool straight) {
   if (!stage) return out;
   RenderRequest request;
   request.resolution = glm::ivec2(kPrismRes);
-  request.wantNormal = request.wantId = true;
+  request.SetAov("normal");
+  request.SetAov("id");
   std::vector<char> previous, first;
   std::vector<int> facet;
   int facets = 0;
@@ -466,7 +467,9 @@ class EdgeEnhancement : public ::testing::Test {
     RenderRequest request;
     request.resolution = glm::ivec2(res);
     request.supersample = supersample;
-    request.wantNormal = request.wantId = request.wantPosition = true;
+    request.SetAov("normal");
+    request.SetAov("id");
+    request.SetAov("position");
     request.edgeMethod = method;
     request.edgeSamples = samples;
     EXPECT_TRUE(stage->Render(1, request, &f));
@@ -561,7 +564,9 @@ TEST_F(EdgeEnhancement, GpuColorMatchesTheCpuReferenceFromTheAovs) {
   ASSERT_TRUE(stage);
   RenderRequest request;
   request.resolution = glm::ivec2(kCubeRes);
-  request.wantNormal = request.wantId = request.wantPosition = true;
+  request.SetAov("normal");
+  request.SetAov("id");
+  request.SetAov("position");
   RenderedFrame f;
   ASSERT_TRUE(stage->Render(1, request, &f));
   const RenderResult& r = f.result;
@@ -672,7 +677,7 @@ TEST(EdgeFieldShortcuts, ShadeExactlyAsThePlainWholeFrameField) {
       RenderRequest request;
       request.resolution = glm::ivec2(res);
       request.supersample = c.supersample;
-      request.wantId = true;
+      request.SetAov("id");
       request.edgeMethod = method;
       request.edgeSamples = 16;
       RenderedFrame clipped, whole;

@@ -34,8 +34,8 @@ RenderRequest Request(int w = 96, int h = 96) {
   RenderRequest r;
   r.resolution = glm::ivec2(w, h);
   r.supersample = 1;
-  r.wantId = true;
-  r.wantNormal = true;
+  r.SetAov("id");
+  r.SetAov("normal");
   return r;
 }
 

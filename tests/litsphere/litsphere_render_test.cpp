@@ -138,9 +138,9 @@ RenderResult RenderStage(const std::string& usda, int res, bool aovs = false, do
   }
   RenderRequest request;
   request.resolution = glm::ivec2(res);
-  request.wantId = true;
-  request.wantNormal = aovs;
-  request.wantPosition = aovs;
+  request.SetAov("id");
+  request.SetAov("normal", aovs);
+  request.SetAov("position", aovs);
   RenderedFrame out;
   EXPECT_TRUE(reuse->Render(frame, request, &out)) << Messages(reuse->diagnostics());
   EXPECT_FALSE(reuse->diagnostics().HasErrors()) << Messages(reuse->diagnostics());

@@ -153,7 +153,8 @@ RenderResult RenderStage(const std::string& stagePath, double frame) {
   RenderRequest request;
   request.resolution = glm::ivec2(kRes);
   request.supersample = 1;
-  request.wantPosition = request.wantId = true;
+  request.SetAov("position");
+  request.SetAov("id");
   RenderedFrame frameOut;
   EXPECT_TRUE(stage->Render(frame, request, &frameOut)) << stagePath;
   EXPECT_FALSE(stage->diagnostics().HasErrors()) << stagePath;

@@ -43,7 +43,9 @@ bool SweepEdgeField(RenderDelegate& delegate, const AccuracyOptions& options, Kn
   // is the same in world and view space), the prim id standing in for the material id (one
   // material per prim on this stage).
   RenderRequest aovRequest = request;
-  aovRequest.wantDepth = aovRequest.wantNormal = aovRequest.wantId = true;
+  aovRequest.SetAov("depth");
+  aovRequest.SetAov("normal");
+  aovRequest.SetAov("id");
   RenderResult aovs;
   FrameStats aovStats;
   double aovMs = 0;

@@ -79,8 +79,8 @@ bool SweepSubdivision(RenderDelegate& delegate, const AccuracyOptions& options, 
   RenderRequest request;
   request.resolution = options.resolution;
   request.supersample = 1;  // coverage per pixel center: the silhouette itself
-  request.wantDepth = true;
-  request.wantNormal = true;  // the shading normal: where the terminator falls
+  request.SetAov("depth");
+  request.SetAov("normal");  // the shading normal: where the terminator falls
   RenderResult result;
   double ms = 0;
   if (!scene->Measure(request, referenceLevel, 0, &result, &ms, error)) return false;

@@ -59,7 +59,7 @@ bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options
         {MapFilter::Anisotropic, anisotropic ? "anisotropic 16x" : "anisotropic (= trilinear)"});
   }
   request.supersample = 1;
-  request.wantId = true;  // which pixels lie inside a surface
+  request.SetAov("id");  // which pixels lie inside a surface
   for (const Setting& s : settings) {
     request.litSphereFilter = s.filter;
     double shadeMs = 0;

@@ -7,8 +7,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <new>
 
-#include "delegate/aov.h"
-#include "delegate/default_lights.h"
 #include "delegate/finite_values.h"
 #include "delegate/material_prim.h"
 #include "delegate/shading_uniforms.h"
@@ -17,8 +15,6 @@
 namespace hds {
 
 namespace {
-
-constexpr int kMaxLights = 8;
 
 // Milliseconds of GPU work since `start`, waiting for the GPU to finish it.
 double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
@@ -73,11 +69,6 @@ void EnableClipDistances(int count) {
   }
 }
 
-// An instanced mesh's instances in its buffer: those that do not mirror first.
-struct InstanceCounts {
-  uint32_t upright = 0, mirrored = 0;
-};
-
 bool Mirrors(const glm::dmat4& model) { return glm::determinant(glm::dmat3(model)) < 0.0; }
 
 // Back faces of single-sided prims are culled (USD's doubleSided = false); a mirroring
@@ -95,13 +86,6 @@ void SetFaceCulling(const MeshPrim& mesh, const glm::dmat4& model) {
   SetFaceCulling(mesh, Mirrors(model));
 }
 
-// How `range` of `mesh` is drawn: opaque, cut out or blended (Lambert frames draw all opaque).
-OpacityMode OpacityOf(const RenderIndex& index, const MeshPrim& mesh, const MaterialRange& range,
-                      bool bareLambert) {
-  if (bareLambert) return OpacityMode::Opaque;
-  return index.MaterialFor(range.materialPath).OpacityFor(mesh.HasTranslucentDisplayOpacity());
-}
-
 // pass_opacity.glsl's uniforms and texture (unit 4: the shading pass uses 0-3).
 void BindOpacity(const GlProgram& program, const MaterialPrim& material,
                  const GpuTexture* texture) {
@@ -110,43 +94,6 @@ void BindOpacity(const GlProgram& program, const MaterialPrim& material,
 }
 
 }  // namespace
-
-struct RenderDelegate::FrameSetup {
-  const RenderRequest* request = nullptr;
-  int width = 0, height = 0;  // output resolution
-  int factor = 1;             // supersampling: factor × factor samples per pixel
-  int internalWidth = 0, internalHeight = 0;
-  FrameCamera camera;
-  glm::dvec3 eye = glm::dvec3(0);  // drawing happens relative to the eye (precision far out)
-  glm::mat4 viewProjection = glm::mat4(1.0f);  // of eye-relative world positions
-  glm::mat4 viewRotation = glm::mat4(1.0f);
-  std::vector<sl::ShadingLight> lights;
-  bool edgeField = false;
-  // The AOV attachments (1: normal, 2: position + depth, 3: id): all of them exist when any
-  // AOV is requested, only the requested ones are drawn, cleared and read back.
-  bool aovNormal = false, aovPosition = false, aovId = false;
-  bool capture = false;      // the shading pass keeps the surface capture
-  bool transparent = false;  // a blended range is drawn: the transparent pass runs
-  EdgeFieldSettings edgeSettings;
-  std::map<std::string, float> materialIds;  // g-buffer ids, background -1
-  std::map<const MeshPrim*, float> primIds;  // id AOV value of each non-instanced mesh
-  std::map<const MeshPrim*, InstanceCounts> instanceCounts;
-
-  // Per color attachment of the shading and resolve targets: whether this frame draws it.
-  std::vector<bool> Written() const {
-    std::vector<bool> written = {true};
-    if (Aovs()) written.insert(written.end(), {aovNormal, aovPosition, aovId});
-    if (capture) written.insert(written.end(), kCaptureTargetCount, true);
-    return written;
-  }
-  int AovTargets() const { return (aovNormal ? 1 : 0) | (aovPosition ? 2 : 0) | (aovId ? 4 : 0); }
-  bool Aovs() const { return AovTargets() != 0; }
-  int CaptureFirst() const { return Aovs() ? 4 : 1; }  // the capture's first color attachment
-  const InstanceCounts* CountsOf(const MeshPrim& mesh) const {
-    auto it = instanceCounts.find(&mesh);
-    return it == instanceCounts.end() ? nullptr : &it->second;
-  }
-};
 
 namespace {
 // One material range of a mesh: a plain draw with the model uniforms, or one instanced draw
@@ -174,7 +121,7 @@ void DrawRange(const GlProgram& program, const MeshPrim& mesh, const glm::dmat4&
 }
 }  // namespace
 
-void RenderDelegate::PrepareIds(const RenderIndex& index, FrameSetup& frame, FrameStats& stats,
+void RenderDelegate::PrepareIds(const RenderIndex& index, FramePlan& frame, FrameStats& stats,
                                 RenderResult* result) {
   // Ids follow the index's mesh order; an instance's gprims (a prototype subtree) share the
   // instance's id, so the AOV names instances, not prototype parts.
@@ -267,7 +214,7 @@ const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRol
   return slot.get();  // null (and kept null) for a texture that failed to load
 }
 
-bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame,
+bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePlan& frame,
                                         Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight,
                     {GL_RGBA32F, GL_R32F}, true, error))
@@ -297,7 +244,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FrameSet
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
     for (const MaterialRange& range : draw.ranges) {
       // Blended surfaces stay out of the edge field; a cutout's cut part is discarded.
-      const OpacityMode mode = OpacityOf(index, *mesh, range, false);
+      const OpacityMode mode = RangeOpacity(index, *mesh, range, false);
       if (mode == OpacityMode::Blend) continue;
       const GlProgram* drawn = program;
       if (mode == OpacityMode::Cutout) {
@@ -336,7 +283,7 @@ const GpuTexture* RenderDelegate::OpacityVariant(const MaterialPrim& material, O
 }
 
 const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
-                                              const MaterialPrim& material, const FrameSetup& frame,
+                                              const MaterialPrim& material, const FramePlan& frame,
                                               Diagnostics& diag, FrameStats& stats,
                                               std::string* error, OpacityMode mode) {
   std::vector<std::string> defines;
@@ -409,7 +356,7 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
   return program;
 }
 
-bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& frame,
+bool RenderDelegate::DrawShading(const RenderIndex& index, const FramePlan& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
                     ShadeFormats(*frame.request, frame.Aovs(), frame.capture), true, error,
@@ -440,7 +387,7 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
     for (int a = 0; a < int(DrawAttribute::Count); ++a)
       if (draw.attributes[a].empty()) glVertexAttrib4fv(GLuint(a), &draw.constant[a].x);
     for (const MaterialRange& range : draw.ranges) {
-      const OpacityMode mode = OpacityOf(index, *mesh, range, frame.request->bareLambert);
+      const OpacityMode mode = RangeOpacity(index, *mesh, range, frame.request->bareLambert);
       if (mode == OpacityMode::Blend) continue;  // the transparent pass draws it
       const GlProgram* program = BindMaterial(index, index.MaterialFor(range.materialPath), frame,
                                               diag, stats, error, mode);
@@ -461,13 +408,13 @@ bool RenderDelegate::DrawShading(const RenderIndex& index, const FrameSetup& fra
   return true;
 }
 
-bool RenderDelegate::DrawTransparent(const RenderIndex& index, const FrameSetup& frame,
+bool RenderDelegate::DrawTransparent(const RenderIndex& index, const FramePlan& frame,
                                      Diagnostics& diag, FrameStats& stats, std::string* error) {
   std::vector<TransparentDraw> draws;
   for (const auto& [path, mesh] : index.meshes()) {
     if (!mesh->IsValid() || !mesh->IsVisible()) continue;
     for (const MaterialRange& range : mesh->drawData().ranges)
-      if (OpacityOf(index, *mesh, range, false) == OpacityMode::Blend)
+      if (RangeOpacity(index, *mesh, range, false) == OpacityMode::Blend)
         draws.push_back({mesh.get(), &range});
   }
   SortBackToFront(&draws, frame.eye);
@@ -509,7 +456,7 @@ bool RenderDelegate::DrawTransparent(const RenderIndex& index, const FrameSetup&
 }
 
 const GlProgram* RenderDelegate::RelightProgram(const MaterialPrim& material,
-                                                const FrameSetup& frame, std::string* error) {
+                                                const FramePlan& frame, std::string* error) {
   std::vector<std::string> defines = material.VariantDefines(frame.lights);
   if (material.usesToneEffects()) defines.push_back("HDS_TONE_EFFECTS");
   // Untinted materials kept a tint of 1: not read back.
@@ -518,8 +465,7 @@ const GlProgram* RenderDelegate::RelightProgram(const MaterialPrim& material,
   return shaders_->Get("pass_fullscreen.vert.glsl", "pass_toon_relight.frag.glsl", defines, error);
 }
 
-bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
-                             std::string* error) {
+bool RenderDelegate::Relight(const RenderIndex& index, const FramePlan& frame, std::string* error) {
   shadeTarget_.Bind();
   // Color only; the AOVs and the capture stay as drawn. The background stays as cleared by the
   // frame that kept the capture: only kept pixels were written since.
@@ -559,7 +505,7 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FrameSetup& frame,
   return ok;
 }
 
-bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
+bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
   if (!EnsureTarget(resolveTarget_, frame.width, frame.height,
                     ShadeFormats(*frame.request, frame.Aovs()), false, error))
     return false;
@@ -580,7 +526,7 @@ bool RenderDelegate::Resolve(const FrameSetup& frame, std::string* error) {
   return true;
 }
 
-bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error) {
+bool RenderDelegate::ReadBack(const FramePlan& frame, RenderResult* result, std::string* error) {
   const GlFramebuffer& source = frame.factor > 1 ? resolveTarget_ : shadeTarget_;
   const RenderRequest& request = *frame.request;
   const size_t n = size_t(frame.width) * frame.height;
@@ -628,25 +574,9 @@ bool RenderDelegate::ReadBack(const FrameSetup& frame, RenderResult* result, std
 bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& request,
                             FrameStats& stats, RenderResult* result, Diagnostics& diag) {
   using Clock = std::chrono::steady_clock;
-  FrameSetup frame;
-  frame.request = &request;
-  const RenderSettingsData settings = index.settings().value_or(RenderSettingsData{});
-  const glm::ivec2 resolution = request.resolution.x > 0 ? request.resolution : settings.resolution;
-  frame.width = std::max(1, resolution.x);
-  frame.height = std::max(1, resolution.y);
-  frame.factor =
-      std::clamp(request.supersample > 0 ? request.supersample : settings.supersample, 1, 16);
-  frame.internalWidth = frame.width * frame.factor;
-  frame.internalHeight = frame.height * frame.factor;
-  for (const std::string& aov : request.aovs)
-    if (!FindAov(aov) || aov == "color") {
-      diag.Error({}, "unknown AOV '" + aov + "' (" + AovNames() + ")");
-      return false;
-    }
-  frame.aovNormal = request.Wants("normal");
-  frame.aovPosition = request.Wants("depth") || request.Wants("position");
-  frame.aovId = request.Wants("id");
-  frame.edgeSettings = settings.edge;
+  FramePlan frame;
+  if (!PlanFrame(index, request, &frame, diag)) return false;
+  stats.defaultLights = frame.defaultLights;
 
   std::string contextError;
   if (!context_->MakeCurrent(&contextError)) {  // one process may hold several renderers
@@ -658,83 +588,13 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
   auto start = Clock::now();
   const bool meshesChanged = UploadMeshes(index, stats);
   stats.AddTime("upload", FinishAndMeasure(start));
-
-  const double aspect = double(frame.width) / double(frame.height) / settings.pixelAspectRatio;
-  if (!ChooseFrameCamera(index, request.cameraPath, aspect, request.windowPolicy, &frame.camera,
-                         diag))
-    return false;
-  frame.eye = glm::dvec3(glm::inverse(glm::dmat4(frame.camera.view))[3]);
-  // The view without its translation, applied to eye-relative positions.
-  frame.viewRotation =
-      glm::mat4(glm::dmat4(frame.camera.view) * glm::translate(glm::dmat4(1.0), frame.eye));
-  frame.viewProjection = frame.camera.projection * frame.viewRotation;
-  PrepareIds(index, frame, stats, result);  // after the camera: instances are eye-relative
-
-  // The default lights go first, so that the stage's own lights are the ones a full list drops.
-  std::vector<std::pair<std::string, LightData>> lights;
-  stats.defaultLights = UseDefaultLights(request.defaultLights, index.lights().size());
-  if (stats.defaultLights)
-    for (LightData& light : DefaultCameraLights(glm::inverse(glm::dmat4(frame.camera.view))))
-      lights.emplace_back(light.path, std::move(light));
-  for (const auto& [path, light] : index.lights()) lights.emplace_back(path, light.data());
-  for (const auto& [path, light] : lights) {
-    if (int(frame.lights.size()) == kMaxLights) {
-      diag.Warning({}, "more than " + std::to_string(kMaxLights) + " lights; '" + path +
-                           "' and later ones are ignored");
-      break;
-    }
-    if (!FirstNonFinite(light).empty()) continue;  // reported by the scene delegate
-    sl::ShadingLight l = ToShadingLight(light);
-    l.position = glm::vec3(light.Position() - frame.eye);
-    frame.lights.push_back(l);
-  }
-
-  // Which passes this frame needs, from the materials of what is drawn.
-  float widestEdge = 0.0f;
-  float nextId = 1.0f;
-  int validMeshes = 0;
-  for (const auto& [path, mesh] : index.meshes()) {
-    validMeshes += mesh->IsValid();
-    if (!mesh->IsValid() || !mesh->IsVisible()) continue;
-    for (const MaterialRange& range : mesh->drawData().ranges) {
-      if (!frame.materialIds.count(range.materialPath))
-        frame.materialIds[range.materialPath] = nextId++;
-      if (OpacityOf(index, *mesh, range, request.bareLambert) == OpacityMode::Blend) {
-        frame.transparent = true;
-        continue;  // drawn after the edge field, which sees opaque surfaces only
-      }
-      const MaterialPrim& material = index.MaterialFor(range.materialPath);
-      if (material.usesEdgeField())
-        widestEdge = std::max(widestEdge, material.EdgeWidthPixels(float(frame.internalHeight)));
-    }
-  }
-  frame.edgeField = widestEdge > 0.0f && !request.bareLambert;
-  // An empty image from a stage whose every mesh was rejected (or that has none) is an error
-  // in the pipeline's eyes, though not in a renderer's: hidden meshes do not count.
-  if (validMeshes == 0) {
-    const size_t n = index.meshes().size();
-    diag.Warning({},
-                 n == 0 ? "the stage has no mesh to draw; the image is empty"
-                        : "every mesh was rejected (" + std::to_string(n) +
-                              (n == 1 ? " mesh" : " meshes") +
-                              ", see the errors above): the image is blank",
-                 StrictClass::NothingDrawn);
-  }
+  PrepareIds(index, frame, stats, result);  // instances are drawn eye-relative
 
   // Relight when only lights changed since the capture was kept; keep one when the stage
   // varies nothing but its lights, so that its later frames can be relit.
-  const SurfaceCaptureKey captureKey = {
-      frame.internalWidth, frame.internalHeight,      frame.AovTargets(),    request.precision,
-      request.edgeMethod,  request.edgeSamples,       frame.viewProjection,  frame.viewRotation,
-      frame.eye,           frame.camera.orthographic, index.surfaceVersion()};
-  bool allToon = !frame.materialIds.empty();
-  for (const auto& [path, id] : frame.materialIds)
-    allToon = allToon && !index.MaterialFor(path).IsLitSphere();
-  // The capture holds one surface per pixel: a blended one over another is not relit.
-  const bool relightable = request.relight && !request.bareLambert && !request.edgeFieldReference &&
-                           allToon && !frame.transparent;
-  const bool relight = relightable && !meshesChanged && capture_ && *capture_ == captureKey;
-  frame.capture = !relight && relightable && index.OnlyLightsVaryOverTime() &&
+  const bool relight =
+      frame.relightable && !meshesChanged && capture_ && *capture_ == frame.captureKey;
+  frame.capture = !relight && frame.relightable && index.OnlyLightsVaryOverTime() &&
                   frame.materialIds.size() <= kMaxCaptureSlots;
   if (!relight) capture_.reset();  // drawing replaces what was kept
 
@@ -755,7 +615,6 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
     stats.AddTime("gbuffer", FinishAndMeasure(start));
 
     start = Clock::now();
-    const int samples = request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples;
     // Only the edge materials' pixels read d_E: the field passes run around them.
     const PixelRect needed =
         request.edgeFieldReference
@@ -764,8 +623,8 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
                                frame.internalWidth, frame.internalHeight);
     if (!edgeField_->Run(*shaders_, *image_, geometryBuffer_.ColorTexture(0),
                          geometryBuffer_.ColorTexture(1), frame.internalWidth, frame.internalHeight,
-                         widestEdge, needed, !request.edgeFieldReference, frame.edgeSettings,
-                         request.edgeMethod, std::max(1, samples), &error))
+                         frame.widestEdge, needed, !request.edgeFieldReference, frame.edgeSettings,
+                         request.edgeMethod, frame.edgeSamples, &error))
       return fail("edge field pass");
     stats.passes.push_back("edgeField");
     stats.AddTime("edgeField", FinishAndMeasure(start));
@@ -777,7 +636,7 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
     stats.passes.push_back(request.bareLambert ? "lambert" : "shade");
     stats.AddTime(request.bareLambert ? "lambert" : "shade", FinishAndMeasure(start));
     if (frame.capture) {
-      capture_ = captureKey;
+      capture_ = frame.captureKey;
       // The relight programs of these lights, now: the later frames are expected to need them.
       for (const auto& [path, slot] : frame.materialIds)
         if (!RelightProgram(index.MaterialFor(path), frame, &error)) return fail("relight pass");

@@ -1,10 +1,10 @@
 #pragma once
 // The render delegate: owns the headless GL context and every GPU resource, and renders a
-// synced render index as one frame. The pass list is built per frame from what the prims
-// need: a g-buffer and the edge field only when a drawn material uses edge enhancement, a
-// transparent pass only when a blended material is drawn, a resolve only when supersampling,
-// extra targets only for requested AOVs, and for a frame in which only lights changed just the
-// relight pass (delegate/surface_capture.h).
+// synced render index as one frame. The pass list is planned per frame (delegate/frame_plan.h)
+// from what the prims need: a g-buffer and the edge field only when a drawn material uses edge
+// enhancement, a transparent pass only when a blended material is drawn, a resolve only when
+// supersampling, extra targets only for requested AOVs, and for a frame in which only lights
+// changed just the relight pass (delegate/surface_capture.h).
 
 #include <map>
 #include <memory>
@@ -14,6 +14,7 @@
 #include "delegate/edge_field_pass.h"
 #include "delegate/egl_context.h"
 #include "delegate/frame_camera.h"
+#include "delegate/frame_plan.h"
 #include "delegate/gl_framebuffer.h"
 #include "delegate/gpu_mesh.h"
 #include "delegate/gpu_texture.h"
@@ -43,20 +44,19 @@ class RenderDelegate {
 
  private:
   RenderDelegate() = default;
-  struct FrameSetup;
 
   // True when any mesh's GPU buffers changed.
   bool UploadMeshes(const RenderIndex& index, FrameStats& stats);
   // The id AOV's prim (or instance) of every mesh and instance, and the instance buffers of
   // instanced meshes for this frame's eye (only changed ones are uploaded).
-  void PrepareIds(const RenderIndex& index, FrameSetup& frame, FrameStats& stats,
+  void PrepareIds(const RenderIndex& index, FramePlan& frame, FrameStats& stats,
                   RenderResult* result);
   // The GPU copy of a texture, sampled as the CPU reference does (shading/reference_shader.h):
   // `filter` and `repeat` (else clamp to edge) are part of the cache key.
   const GpuTexture* TextureFor(const std::string& path, TextureRole role, Diagnostics& diag,
                                FrameStats& stats, GpuFilter filter = GpuFilter::Trilinear,
                                bool repeat = true);
-  bool DrawGeometryBuffer(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+  bool DrawGeometryBuffer(const RenderIndex& index, const FramePlan& frame, Diagnostics& diag,
                           FrameStats& stats, std::string* error);
   // Adds the opacity defines of `material` drawn as `mode` (pass_opacity.glsl) and returns its
   // opacity texture (null: none, or unreadable, and the constant alone applies).
@@ -66,20 +66,20 @@ class RenderDelegate {
   // Picks and binds the shading program of `material` drawn as `mode` for this frame (variant,
   // textures, material and light uniforms); null with `error` when it cannot be built.
   const GlProgram* BindMaterial(const RenderIndex& index, const MaterialPrim& material,
-                                const FrameSetup& frame, Diagnostics& diag, FrameStats& stats,
+                                const FramePlan& frame, Diagnostics& diag, FrameStats& stats,
                                 std::string* error, OpacityMode mode = OpacityMode::Opaque);
-  bool DrawShading(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+  bool DrawShading(const RenderIndex& index, const FramePlan& frame, Diagnostics& diag,
                    FrameStats& stats, std::string* error);
   // After the opaque shading: blended ranges back to front, "over" the color target, depth
   // tested but not written (delegate/transparent_order.h).
-  bool DrawTransparent(const RenderIndex& index, const FrameSetup& frame, Diagnostics& diag,
+  bool DrawTransparent(const RenderIndex& index, const FramePlan& frame, Diagnostics& diag,
                        FrameStats& stats, std::string* error);
   // The light-only frame: re-shades the kept surface capture (delegate/surface_capture.h).
-  const GlProgram* RelightProgram(const MaterialPrim& material, const FrameSetup& frame,
+  const GlProgram* RelightProgram(const MaterialPrim& material, const FramePlan& frame,
                                   std::string* error);
-  bool Relight(const RenderIndex& index, const FrameSetup& frame, std::string* error);
-  bool Resolve(const FrameSetup& frame, std::string* error);
-  bool ReadBack(const FrameSetup& frame, RenderResult* result, std::string* error);
+  bool Relight(const RenderIndex& index, const FramePlan& frame, std::string* error);
+  bool Resolve(const FramePlan& frame, std::string* error);
+  bool ReadBack(const FramePlan& frame, RenderResult* result, std::string* error);
 
   std::unique_ptr<EglContext> context_;
   std::unique_ptr<ShaderCache> shaders_;

@@ -18,7 +18,7 @@
 #include "delegate/image_pass.h"
 #include "delegate/render_request.h"
 #include "delegate/shader_cache.h"
-#include "schemas/render_settings.h"
+#include "scene/render_settings_data.h"
 
 namespace hds {
 

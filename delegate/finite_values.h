@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "schemas/camera.h"
-#include "schemas/light.h"
+#include "scene/camera_data.h"
+#include "scene/light_data.h"
 
 namespace hds {
 

@@ -4,8 +4,6 @@
 #include <chrono>
 
 #include "base/interrupt.h"
-#include "delegate/frame_camera.h"
-#include "schemas/light.h"
 
 namespace hds {
 
@@ -121,20 +119,11 @@ const MaterialPrim& RenderIndex::MaterialFor(const std::string& path) const {
   return it == materials_.end() ? *fallbackMaterial_ : *it->second;
 }
 
-bool RenderIndex::MarkEdited(const std::string& primPath, const std::string& attribute) {
-  bool any = false;
-  if (settings_ && settings_->path == primPath) {
-    settingsSynced_ = false;
-    any = true;
-  }
-  for (const auto& [path, bits] : delegate_.EditedPrims(primPath, attribute)) {
-    const bool tracked = meshes_.count(path) || cameras_.count(path) || lights_.count(path) ||
-                         materials_.count(path);
-    if (!tracked) continue;
+void RenderIndex::MarkEdited(const std::string& primPath, const std::string& attribute) {
+  if (settings_ && settings_->path == primPath) settingsSynced_ = false;
+  // Paths the index does not hold (prims not populated) are ignored by the tracker.
+  for (const auto& [path, bits] : delegate_.EditedPrims(primPath, attribute))
     tracker_.MarkDirty(path, bits);
-    any = true;
-  }
-  return any;
 }
 
 bool RenderIndex::ComputeBounds(glm::dvec3* lo, glm::dvec3* hi) const {

@@ -31,9 +31,8 @@ class RenderIndex {
   // Records its time as the "sync" phase of `stats`, and the prims it synced.
   void Sync(int levelOverride, FrameStats& stats);
   // After a session edit of `attribute` on `primPath` (Stage::SetValue): marks the bits of
-  // exactly the prims it changes (SceneDelegate::EditedPrims). False when it changes nothing
-  // this index draws.
-  bool MarkEdited(const std::string& primPath, const std::string& attribute);
+  // exactly the prims it changes (SceneDelegate::EditedPrims).
+  void MarkEdited(const std::string& primPath, const std::string& attribute);
   // N > 0: meshes drawn by patch/limit evaluation at tessellation rate N instead of uniform
   // levels (RefinerInput::limitTessellation; `bench accuracy`). 0, the default: uniform.
   void SetLimitTessellation(int rate);

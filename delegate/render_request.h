@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "delegate/default_lights.h"
-#include "schemas/camera.h"
+#include "scene/camera_data.h"
 
 namespace hds {
 

@@ -17,8 +17,8 @@
 #include <tuple>
 #include <vector>
 
-#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
+#include "tools/image_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -233,8 +233,8 @@ TEST_F(Cli, FramesWithAovsAndStats) {
   ASSERT_EQ(stats["frames"].size(), 3u);
   for (int f = 0; f < 3; ++f) {
     const nlohmann::json& fr = stats["frames"][f];
-    for (const char* key : {"frame", "passes", "refinedMeshes", "evaluatedMeshes", "uploadedBytes",
-                            "compiledPrograms", "ms"})
+    for (const char* key : {"frame", "passes", "syncedPrims", "refinedMeshes", "evaluatedMeshes",
+                            "uploadedBytes", "compiledPrograms", "ms"})
       EXPECT_TRUE(fr.contains(key)) << key;
     EXPECT_EQ(fr["frame"].get<double>(), f + 1.0);
     EXPECT_FALSE(fr["passes"].empty());
@@ -249,6 +249,9 @@ TEST_F(Cli, FramesWithAovsAndStats) {
     EXPECT_GE(startup["ms"].value(phase, -1.0), 0.0) << phase << ": " << startup.dump();
     EXPECT_GE(startup["cpuMs"].value(phase, -1.0), 0.0) << phase << ": " << startup.dump();
   }
+  // Every prim syncs on the first frame; later ones sync only what varies over time, a subset.
+  EXPECT_LT(stats["frames"][1]["syncedPrims"].size(), stats["frames"][0]["syncedPrims"].size());
+  EXPECT_FALSE(stats["frames"][1]["syncedPrims"].empty());
   // Topology is refined once; later frames only re-evaluate what moves (the breathing head).
   EXPECT_FALSE(stats["frames"][0]["refinedMeshes"].empty());
   EXPECT_TRUE(stats["frames"][1]["refinedMeshes"].empty());

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <memory>
 
+#include "base/memory_budget.h"
 #include "schemas/fast_compression.h"
 #include "schemas/integer_coding.h"
-#include "base/memory_budget.h"
 
 namespace hds::crate {
 

@@ -4,9 +4,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "base/mapped_file.h"
 #include "schemas/crate_file.h"
 #include "schemas/crate_values.h"
-#include "base/mapped_file.h"
 
 namespace hds {
 

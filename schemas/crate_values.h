@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "base/value.h"
 #include "schemas/crate_file.h"
 #include "schemas/layer.h"
-#include "base/value.h"
 
 namespace hds::crate {
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "schemas/asset_folders.h"
-#include "schemas/gltf_internal.h"
 #include "base/json_depth.h"
 #include "base/regular_file.h"
+#include "schemas/asset_folders.h"
+#include "schemas/gltf_internal.h"
 
 namespace hds::gltf {
 

@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "schemas/layer.h"
 #include "base/value.h"
+#include "schemas/layer.h"
 
 namespace hds::gltf {
 

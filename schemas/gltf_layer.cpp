@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "schemas/gltf_internal.h"
 #include "base/memory_budget.h"
+#include "schemas/gltf_internal.h"
 
 namespace hds {
 namespace gltf {

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "base/regular_file.h"
 #include "schemas/asset_folders.h"
 #include "schemas/gltf_internal.h"
-#include "base/regular_file.h"
 
 namespace hds::gltf {
 

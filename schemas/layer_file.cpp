@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <fstream>
 
+#include "base/regular_file.h"
+#include "base/usdz_package.h"
 #include "schemas/crate_reader.h"
 #include "schemas/crate_writer.h"
 #include "schemas/gltf_layer.h"
 #include "schemas/mtlx_layer.h"
-#include "base/regular_file.h"
 #include "schemas/usda_parser.h"
 #include "schemas/usda_writer.h"
-#include "base/usdz_package.h"
 
 namespace hds {
 

@@ -13,8 +13,8 @@
 
 #include "base/interrupt.h"
 #include "base/memory_budget.h"
-#include "schemas/usda_scanner.h"
 #include "base/usda_types.h"
+#include "schemas/usda_scanner.h"
 
 namespace hds {
 

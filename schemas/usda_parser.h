@@ -12,9 +12,9 @@
 namespace hds {
 
 struct ParseLimits {
-  size_t maxFileBytes = size_t(1) << 30;     // 1 GiB: larger files are refused up front
-  size_t maxArrayElements = size_t(1) << 28; // per array value
-  int maxNesting = 256;                      // prim/dictionary nesting depth
+  size_t maxFileBytes = size_t(1) << 30;      // 1 GiB: larger files are refused up front
+  size_t maxArrayElements = size_t(1) << 28;  // per array value
+  int maxNesting = 256;                       // prim/dictionary nesting depth
 };
 
 // Parses `text` as a layer named `identifier` (used in messages and as Layer::identifier).

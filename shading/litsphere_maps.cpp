@@ -163,8 +163,8 @@ std::vector<GeneratedImage> GenerateShippedMaps(int size) {
 bool WriteShippedMaps(const std::string& dir, int size, Diagnostics& diag) {
   bool ok = true;
   for (const GeneratedImage& img : GenerateShippedMaps(size)) {
-    ok = WriteTextureImage(dir + "/" + img.fileName, img.width, img.height, img.channels, img.pixels,
-                    diag) &&
+    ok = WriteTextureImage(dir + "/" + img.fileName, img.width, img.height, img.channels,
+                           img.pixels, diag) &&
          ok;
   }
   return ok;

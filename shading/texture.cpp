@@ -286,7 +286,7 @@ glm::vec4 Texture::Sample(glm::vec2 st, TextureFilter filter, TextureWrap wrap, 
 }
 
 bool WriteTextureImage(const std::string& path, int width, int height, int channels,
-                const std::vector<float>& texels, Diagnostics& diag) {
+                       const std::vector<float>& texels, Diagnostics& diag) {
   SourceLocation where{path, 0, 0, ""};
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);

@@ -66,6 +66,6 @@ class Texture {
 // top-down (image order), `channels` 1-4 (4: unassociated alpha). The file format follows the
 // extension; 8-bit for .png, half for .exr. Returns false and fills `diag` on failure.
 bool WriteTextureImage(const std::string& path, int width, int height, int channels,
-                const std::vector<float>& texels, Diagnostics& diag);
+                       const std::vector<float>& texels, Diagnostics& diag);
 
 }  // namespace hds

@@ -5,12 +5,12 @@
 #include <sstream>
 #include <string>
 
+#include "base/usdz_package.h"
 #include "schemas/material.h"
 #include "schemas/mesh.h"
 #include "schemas/point_instancer.h"
 #include "schemas/stage.h"
 #include "schemas/stage_open.h"
-#include "base/usdz_package.h"
 #include "schemas/xformable.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"

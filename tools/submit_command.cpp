@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "tools/frame_spec.h"
-#include "tools/image_writer.h"
+#include "base/temporary_file.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
-#include "base/temporary_file.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/frame_spec.h"
+#include "tools/image_writer.h"
 #include "tools/output_targets.h"
 
 namespace hds {

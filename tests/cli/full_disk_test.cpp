@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
+#include "tools/image_writer.h"
 
 namespace hds::test {
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
+#include "tools/image_writer.h"
 
 namespace fs = std::filesystem;
 using hds::test::RunHds;

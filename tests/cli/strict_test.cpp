@@ -3,8 +3,8 @@
 // complete) when found there. Without --strict the same stages warn, render and exit 0.
 #include <gtest/gtest.h>
 
-#include "tools/image_writer.h"
 #include "tests/cli/run_hds.h"
+#include "tools/image_writer.h"
 
 namespace hds::test {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/memory_budget.h"
 #include "schemas/crate_reader.h"
 #include "schemas/crate_writer.h"
-#include "base/memory_budget.h"
 #include "schemas/usda_parser.h"
 
 using namespace hds;

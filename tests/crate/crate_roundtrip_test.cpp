@@ -8,10 +8,10 @@
 #include <cstring>
 #include <filesystem>
 
+#include "base/usda_types.h"
 #include "schemas/crate_reader.h"
 #include "schemas/crate_writer.h"
 #include "schemas/usda_parser.h"
-#include "base/usda_types.h"
 #include "tests/parser/layer_compare.h"
 
 namespace fs = std::filesystem;

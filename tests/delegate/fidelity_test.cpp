@@ -50,10 +50,11 @@ RenderRequest Request(int w, int h) {
 // far away, not drawn by default, does not shrink the drawn sphere to a dot.
 TEST(Fidelity, FramingWithoutACameraFitsOnlyTheDrawnPrims) {
   const std::string sphere = UvSphereMesh("Ball", 16, 8);
-  const std::string guide = "def Xform \"Far\" {\n  uniform token purpose = \"guide\"\n"
-                            "  double3 xformOp:translate = (50, 0, 0)\n"
-                            "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n" +
-                            UvSphereMesh("Helper", 16, 8) + "}\n";
+  const std::string guide =
+      "def Xform \"Far\" {\n  uniform token purpose = \"guide\"\n"
+      "  double3 xformOp:translate = (50, 0, 0)\n"
+      "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n" +
+      UvSphereMesh("Helper", 16, 8) + "}\n";
   RenderRequest request;
   request.resolution = glm::ivec2(64, 64);
   int covered[2] = {0, 0};

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "tools/image_writer.h"
 #include "look_test_util.h"
+#include "tools/image_writer.h"
 
 namespace hds::test {
 namespace {

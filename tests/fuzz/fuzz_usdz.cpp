@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "schemas/layer_file.h"
 #include "base/usdz_package.h"
+#include "schemas/layer_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = [] {

@@ -11,9 +11,9 @@
 #include <set>
 #include <string>
 
-#include "tools/image_writer.h"
 #include "tests/delegate/render_fixture.h"
 #include "tests/gltf/gltf_sample_files.h"
+#include "tools/image_writer.h"
 
 namespace hds::test {
 namespace {

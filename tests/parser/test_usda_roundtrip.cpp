@@ -21,8 +21,7 @@ namespace {
 
 std::vector<std::string> ExternalLayers() {
   std::vector<std::string> out;
-  for (const auto& e :
-       fs::recursive_directory_iterator(std::string(HDS_EXTERNAL_DIR) + "/usda")) {
+  for (const auto& e : fs::recursive_directory_iterator(std::string(HDS_EXTERNAL_DIR) + "/usda")) {
     const std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".usda" || ext == ".usd")) out.push_back(e.path().string());
   }

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "schemas/camera.h"
 #include "base/diagnostics.h"
+#include "schemas/camera.h"
 #include "schemas/light.h"
 #include "schemas/material.h"
 #include "schemas/mesh.h"

@@ -39,7 +39,7 @@ bool AnyAttributeVaries(const Prim& prim, std::initializer_list<const char*> nam
 // Any attribute of the prim's own but its transform's varies over time.
 bool ParamsVary(const Prim& prim) {
   for (const auto& [name, attr] : prim.attributes())
-    if (name.rfind("xformOp", 0) != 0 && attr.IsTimeVarying()) return true;
+    if (!IsTransformAttribute(name) && attr.IsTimeVarying()) return true;
   return false;
 }
 

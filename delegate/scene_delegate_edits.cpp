@@ -3,9 +3,11 @@
 
 #include <set>
 
+#include "base/path_util.h"
 #include "delegate/scene_delegate.h"
 #include "schemas/light.h"
 #include "schemas/mesh.h"
+#include "schemas/xformable.h"
 
 namespace hds {
 
@@ -27,16 +29,6 @@ const std::set<std::string> kTopologyAttributes = {"faceVertexCounts",
 const std::set<std::string> kShapeAttributes = {"radius", "size", "height", "axis"};
 
 bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
-bool IsTransformAttribute(const std::string& name) {
-  return StartsWith(name, "xformOp") || name == "xformOpOrder";
-}
-
-bool IsBelow(const std::string& path, const std::string& root) {
-  return path == root || root == "/" ||
-         (path.size() > root.size() && path.compare(0, root.size(), root) == 0 &&
-          path[root.size()] == '/');
-}
 
 // The mesh bits an edit of `attribute` on the gprim itself sets.
 DirtyBits MeshBitsFor(const Prim& gprim, const std::string& attribute) {
@@ -67,7 +59,7 @@ std::vector<std::pair<std::string, DirtyBits>> SceneDelegate::EditedPrims(
   const std::vector<const Prim*> prims = TraversalWithPrototypes();
   for (const Prim* prim : prims) {
     const std::string& path = prim->path();
-    const bool below = IsBelow(path, primPath);
+    const bool below = HasPathPrefix(path, primPath);
     if (IsDrawnGprim(*prim)) {
       DirtyBits bits = Dirty::Clean;
       if (path == primPath) bits |= MeshBitsFor(*prim, attribute);
@@ -100,7 +92,7 @@ std::vector<std::pair<std::string, DirtyBits>> SceneDelegate::EditedPrims(
     const Relationship* rel = prim->GetRelationship("stylized:poseLight");
     if (!rel) continue;
     for (const std::string& target : rel->targets)
-      if (movedLights.count(target) || (moves && IsBelow(prim->path(), primPath)))
+      if (movedLights.count(target) || (moves && HasPathPrefix(prim->path(), primPath)))
         marked.emplace_back(prim->path(), MeshDirty::Primvar);
   }
   // A shader input: the material whose network holds the shader.

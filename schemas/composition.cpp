@@ -8,7 +8,7 @@
 
 #include "base/interrupt.h"
 #include "schemas/layer_file.h"
-#include "schemas/path_util.h"
+#include "base/path_util.h"
 #include "schemas/usda_parser.h"
 
 namespace hds {

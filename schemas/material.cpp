@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "schemas/path_util.h"
+#include "base/path_util.h"
 #include "schemas/schema_registry.h"
 
 namespace hds {

@@ -137,4 +137,6 @@ std::string ComputePurpose(const Prim& prim) {
   return "default";
 }
 
+bool IsTransformAttribute(const std::string& name) { return name.rfind("xformOp", 0) == 0; }
+
 }  // namespace hds

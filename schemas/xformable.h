@@ -18,6 +18,8 @@ glm::dmat4 ComputeLocalTransform(const Prim& prim, double time, bool* resetsXfor
                                  Diagnostics* diag = nullptr);
 // Product of local transforms from the root down, honoring !resetXformStack!.
 glm::dmat4 ComputeWorldTransform(const Prim& prim, double time);
+// `xformOpOrder` or an `xformOp:*` attribute: what the prim's local transform reads.
+bool IsTransformAttribute(const std::string& name);
 // True when any xformOp of this prim or of an ancestor has more than one distinct sample.
 bool IsTransformTimeVarying(const Prim& prim);
 // `visibility` inherited from ancestors ("invisible" anywhere above hides).

@@ -28,20 +28,6 @@ std::string Sphere(const std::string& name, double x, const std::string& materia
                           material + ">\n");
 }
 
-std::string Surface(const std::string& name, const std::string& color) {
-  return "def Material \"" + name +
-         "\" {\n"
-         "  token outputs:surface.connect = </World/Looks/" +
-         name +
-         "/Shader.outputs:surface>\n"
-         "  def Shader \"Shader\" {\n"
-         "    uniform token info:id = \"UsdPreviewSurface\"\n"
-         "    color3f inputs:diffuseColor = " +
-         color +
-         "\n"
-         "    token outputs:surface\n  }\n}\n";
-}
-
 std::string Stage() {
   return "#usda 1.0\ndef Xform \"World\" {\n"
          "  double3 xformOp:translate = (0, 0, 0)\n"
@@ -52,7 +38,7 @@ std::string Stage() {
          "  float xformOp:rotateY = 30\n"
          "  uniform token[] xformOpOrder = [\"xformOp:rotateY\"]\n}\n"
          "def Scope \"Looks\" {\n" +
-         Surface("MatA", "(0.8, 0.2, 0.2)") + Surface("MatB", "(0.2, 0.2, 0.8)") + "}\n}\n";
+         TwoToneMaterial("MatA") + TwoToneMaterial("MatB") + "}\n}\n";
 }
 
 using Paths = std::vector<std::string>;
@@ -115,8 +101,8 @@ class SessionEdit : public ::testing::Test {
 };
 
 TEST_F(SessionEdit, AMaterialInputResyncsOnlyThatMaterial) {
-  Edit("/World/Looks/MatA/Shader", "inputs:diffuseColor",
-       Value::Numbers("color3f", {0.1, 0.9, 0.1}, false));
+  Edit("/World/Looks/MatA/Shader", "inputs:diffuseRamp:colors",
+       Value::Numbers("color3f", {0.1, 0.3, 0.1, 0.2, 0.9, 0.2}, true));
   ExpectWork({"/World/Looks/MatA"}, {});
   const Changed c = Compare(still_.result, edited_.result);
   EXPECT_GT(c.left, 100);

@@ -1,6 +1,6 @@
 #pragma once
 // Prim paths ("/World/Mesh", "/Mat/Tex.outputs:rgb") and asset paths, as plain strings.
-// Private to schemas/.
+// Shared by the stage readers and the scene delegate.
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "schemas/path_util.h"
+#include "base/path_util.h"
 
 #include <filesystem>
 #include <vector>

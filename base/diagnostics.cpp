@@ -1,6 +1,7 @@
 #include "base/diagnostics.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace hds {
 
@@ -67,6 +68,12 @@ std::vector<Diagnostic> Diagnostics::Warnings() const {
 
 void Diagnostics::Append(const Diagnostics& other) {
   for (const Diagnostic& d : other.items_) items_.push_back(d);
+}
+
+std::string NumberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 }  // namespace hds

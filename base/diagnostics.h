@@ -31,6 +31,9 @@ enum class StrictClass {
 // "nothing-drawn"; "" for None.
 const char* StrictClassName(StrictClass c);
 
+// A number as messages print it: shortest of %g ("0.25", "1e+30").
+std::string NumberText(double v);
+
 struct Diagnostic {
   enum class Severity { Warning, Error };
   Severity severity = Severity::Error;

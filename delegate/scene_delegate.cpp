@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 #include "delegate/finite_values.h"
 #include "schemas/point_instancer.h"
@@ -41,13 +40,6 @@ bool ParamsVary(const Prim& prim) {
   for (const auto& [name, attr] : prim.attributes())
     if (!IsTransformAttribute(name) && attr.IsTimeVarying()) return true;
   return false;
-}
-
-// A time code or value as written in a layer ("1", "0.5"), not std::to_string's "1.000000".
-std::string NumberText(double time) {
-  std::ostringstream out;
-  out << time;
-  return out.str();
 }
 
 // The prim, and the line of its attribute `name` when authored.

@@ -238,7 +238,7 @@ bool IntegerRange(std::string_view typeName, double* lo, double* hi) {
   return false;
 }
 
-std::string NumberText(double v) {
+std::string PreciseNumberText(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.15g", v);
   return text;
@@ -507,8 +507,9 @@ class UsdaParser {
       const size_t tuple = size_t(std::max(1, value.TupleSize()));
       s_.Fail(at, what.str() + ": " +
                       (isArray ? "element " + std::to_string(i / tuple) + ": " : std::string()) +
-                      "integer " + NumberText(numbers[i]) + " is out of range for " + typeName +
-                      " (" + NumberText(lo) + " to " + NumberText(hi) + ")");
+                      "integer " + PreciseNumberText(numbers[i]) + " is out of range for " +
+                      typeName + " (" + PreciseNumberText(lo) + " to " + PreciseNumberText(hi) +
+                      ")");
     }
   }
 

@@ -24,6 +24,13 @@ list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_OUTPUT_SOURCES})
 add_library(hds_output STATIC ${HDS_OUTPUT_SOURCES})
 target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO)
 
+# Painting strokes onto a stage's offsets: `paint`, `serve` and the Python module.
+set(HDS_PAINT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/paint_session.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/paint_picking.cpp)
+list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_PAINT_SOURCES})
+add_library(hds_paint STATIC ${HDS_PAINT_SOURCES})
+target_link_libraries(hds_paint PUBLIC hds_delegate hds_shading hds_schemas)
+
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
 target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(hdstylized PRIVATE hds_output hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)
+target_link_libraries(hdstylized PRIVATE hds_paint hds_output hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)

@@ -8,16 +8,6 @@
 #include "schemas/xformable.h"
 
 namespace hds {
-namespace {
-
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-}  // namespace
-
 bool PickCenterline(const std::shared_ptr<Stage>& stage, const Stroke& stroke, int index,
                     double time, std::vector<glm::dvec3>* out, std::string* error) {
   const std::string label = "stroke " + std::to_string(index);
@@ -58,8 +48,8 @@ bool PickCenterline(const std::shared_ptr<Stage>& stage, const Stroke& stroke, i
                               : id < 1 || id > int(result.primPaths.size())
                                   ? "shows the background"
                                   : "shows " + result.primPaths[id - 1];
-      *error = label + ": centerline pixel (" + Number(p.x) + ", " + Number(p.y) + ") of camera " +
-               stroke.screen.camera + " " + hit + ", not mesh " + stroke.mesh;
+      *error = label + ": centerline pixel (" + NumberText(p.x) + ", " + NumberText(p.y) +
+               ") of camera " + stroke.screen.camera + " " + hit + ", not mesh " + stroke.mesh;
       return false;
     }
     const glm::dvec3 world(result.position[3 * pixel], result.position[3 * pixel + 1],

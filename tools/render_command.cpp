@@ -354,12 +354,6 @@ nlohmann::json StatsJson(const FrameStats& s) {
           {"cpuMs", cpuMs}};
 }
 
-std::string FormatG(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
 std::string JoinPasses(const std::vector<std::string>& passes) {
   std::string s;
   for (const std::string& p : passes) s += (s.empty() ? "" : ",") + p;
@@ -402,7 +396,7 @@ int RunRender(int argc, char** argv) {
     // Stage metadata gets the range check --frames gets: inf or 1e300 has no file name.
     const double start = stage->timeRange().startTimeCode;
     if (!IsFrameInRange(start))
-      return ReportError("render", "stage '" + o.stage + "': startTimeCode " + FormatG(start) +
+      return ReportError("render", "stage '" + o.stage + "': startTimeCode " + NumberText(start) +
                                        " is out of range (|frame| <= 1e9); choose frames with "
                                        "--frames");
     frames = {start};

@@ -51,8 +51,18 @@ FrameCamera FrameBounds(const RenderIndex& index, double aspect) {
 
 }  // namespace
 
-bool ChooseFrameCamera(const RenderIndex& index, const std::string& requestedPath, double aspect,
-                       WindowPolicy policy, FrameCamera* camera, Diagnostics& diag) {
+bool ChooseFrameCamera(const RenderIndex& index, const RenderRequest& request, double aspect,
+                       FrameCamera* camera, Diagnostics& diag) {
+  const std::string& requestedPath = request.cameraPath;
+  const WindowPolicy policy = request.windowPolicy;
+  if (request.freeCamera) {
+    if (const std::string bad = FirstNonFinite(*request.freeCamera); !bad.empty()) {
+      diag.Error({}, "the free camera cannot be used: its " + bad + " is NaN or infinite");
+      return false;
+    }
+    *camera = FromCameraData(*request.freeCamera, aspect, policy);
+    return true;
+  }
   const auto& cameras = index.cameras();
   if (!requestedPath.empty()) {
     auto it = cameras.find(requestedPath);

@@ -1,6 +1,7 @@
 #pragma once
-// The camera a frame is seen through: the requested camera, else the render settings'
-// camera, else the first camera of the stage, else one that frames the drawn meshes' bounds.
+// The camera a frame is seen through: the host's free camera, the requested camera, else the render
+// settings' camera, else the first camera of the stage, else one that frames the drawn meshes'
+// bounds.
 
 #include <glm/glm.hpp>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "base/diagnostics.h"
 #include "delegate/render_index.h"
+#include "delegate/render_request.h"
 
 namespace hds {
 
@@ -26,9 +28,11 @@ struct FrameCamera {
 // The gl_ClipDistance count GL 4.5 guarantees (GL_MAX_CLIP_DISTANCES >= 8).
 constexpr int kMaxClipPlanes = 8;
 
-// False (with an error naming the path) when `requestedPath` is not a camera of the stage.
-// `policy` conforms the camera's aperture to `aspect` (the framing camera fits the bounds).
-bool ChooseFrameCamera(const RenderIndex& index, const std::string& requestedPath, double aspect,
-                       WindowPolicy policy, FrameCamera* camera, Diagnostics& diag);
+// The request's free camera when it has one, else as the file comment says. False (with an
+// error naming the path) when the requested path is not a camera of the stage. The request's
+// window policy conforms the camera's aperture to `aspect` (the framing camera fits the
+// bounds).
+bool ChooseFrameCamera(const RenderIndex& index, const RenderRequest& request, double aspect,
+                       FrameCamera* camera, Diagnostics& diag);
 
 }  // namespace hds

@@ -113,9 +113,7 @@ bool PlanFrame(const RenderIndex& index, const RenderRequest& request, FramePlan
       std::max(1, request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples);
 
   const double aspect = double(frame->width) / double(frame->height) / settings.pixelAspectRatio;
-  if (!ChooseFrameCamera(index, request.cameraPath, aspect, request.windowPolicy, &frame->camera,
-                         diag))
-    return false;
+  if (!ChooseFrameCamera(index, request, aspect, &frame->camera, diag)) return false;
   frame->eye = glm::dvec3(glm::inverse(glm::dmat4(frame->camera.view))[3]);
   // The view without its translation, applied to eye-relative positions.
   frame->viewRotation =

@@ -594,7 +594,8 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
   // varies nothing but its lights, so that its later frames can be relit.
   const bool relight =
       frame.relightable && !meshesChanged && capture_ && *capture_ == frame.captureKey;
-  frame.capture = !relight && frame.relightable && index.OnlyLightsVaryOverTime() &&
+  frame.capture = !relight && frame.relightable &&
+                  (index.OnlyLightsVaryOverTime() || frame.request->expectLightEdits) &&
                   frame.materialIds.size() <= kMaxCaptureSlots;
   if (!relight) capture_.reset();  // drawing replaces what was kept
 

@@ -2,6 +2,7 @@
 // What a frame is asked to produce, and what it produced.
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ enum class MapFilter { Default, Nearest, Bilinear, Trilinear, Anisotropic };
 struct RenderRequest {
   glm::ivec2 resolution = glm::ivec2(0);  // 0: the render settings' resolution
   std::string cameraPath;                 // "": settings camera, else first camera, else framing
+  // A camera of the host's own (an interactive viewer's), used instead of the stage's cameras.
+  std::optional<CameraData> freeCamera;
   // How the camera's aperture meets an image of another aspect (usdrecord: matchVertically).
   WindowPolicy windowPolicy = WindowPolicy::MatchVertically;
   int supersample = 0;  // 0: the render settings' value (N gives N×N)
@@ -42,6 +45,9 @@ struct RenderRequest {
   // frame draws the meshes (`hdstylized render --no-relight`; the reference the relit frames
   // must match).
   bool relight = true;
+  // Keep the surface for relighting although the stage's lights do not vary over time: the
+  // host expects light-only edits next (a light dragged in `hdstylized serve`).
+  bool expectLightEdits = false;
   // The camera key and fill lights of delegate/default_lights.h (`--default-lights`).
   DefaultLightsMode defaultLights = DefaultLightsMode::Auto;
 

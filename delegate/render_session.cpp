@@ -37,4 +37,12 @@ bool RenderSession::SetValue(const std::string& primPath, const std::string& att
   return true;
 }
 
+bool RenderSession::SetAttribute(const std::string& primPath, const Attribute& attribute,
+                                 std::string* error) {
+  if (attribute.name == "purpose") return SetValue(primPath, attribute.name, Value(), error);
+  if (!stage_->SetAttribute(primPath, attribute, error)) return false;
+  index_->MarkEdited(primPath, attribute.name);
+  return true;
+}
+
 }  // namespace hds

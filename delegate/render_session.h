@@ -46,6 +46,9 @@ class RenderSession {
   bool SetValue(const std::string& primPath, const std::string& attribute, const Value& value,
                 std::string* error);
 
+  // A live edit of an attribute's whole opinion (Stage::SetAttribute), marked like SetValue.
+  bool SetAttribute(const std::string& primPath, const Attribute& attribute, std::string* error);
+
   void SetLevelOverride(int level) { options_.levelOverride = level; }
   void SetLimitTessellation(int rate) { index_->SetLimitTessellation(rate); }
 

@@ -158,4 +158,22 @@ bool Stage::SetValue(const std::string& primPath, const std::string& attribute, 
   return true;
 }
 
+bool Stage::SetAttribute(const std::string& primPath, const Attribute& attribute,
+                         std::string* error) {
+  auto found = byPath_.find(primPath);
+  if (found == byPath_.end()) {
+    *error = "no prim <" + primPath + ">";
+    return false;
+  }
+  Prim& prim = const_cast<Prim&>(*found->second);  // prims_ owns it; the map only views it
+  const Attribute* current = prim.GetAttribute(attribute.name);
+  if (current && current->typeName != attribute.typeName) {
+    *error = "<" + primPath + ">." + attribute.name + " is " + current->typeName + ", not " +
+             attribute.typeName;
+    return false;
+  }
+  prim.attributes_[attribute.name] = attribute;
+  return true;
+}
+
 }  // namespace hds

@@ -136,6 +136,10 @@ class Stage {
   // (numbers or text, tuple size, array or not); false with `error` otherwise.
   bool SetValue(const std::string& primPath, const std::string& attribute, const Value& value,
                 std::string* error);
+  // A session edit of an attribute's whole opinion (default and time samples), which may be
+  // new to the prim (painted offsets). An attribute the prim has keeps its type: false with
+  // `error` when `attribute.typeName` differs, or the prim does not exist.
+  bool SetAttribute(const std::string& primPath, const Attribute& attribute, std::string* error);
 
  private:
   friend class StageBuilder;

@@ -272,6 +272,36 @@ std::vector<Stroke> ReadStrokeFile(const std::string& path, Diagnostics& diags) 
   return ParseStrokes(text, path, diags);
 }
 
+std::string FormatStrokeFile(const std::vector<Stroke>& strokes) {
+  static const char* kBrush[] = {"boundary", "intensity", "smooth"};
+  Json list = Json::array();
+  for (const Stroke& s : strokes) {
+    Json o = {{"mesh", s.mesh},
+              {"brush", kBrush[int(s.brush)]},
+              {"mode", s.mode == PaintMode::Light ? "light" : "dark"},
+              {"target", s.target == OffsetTarget::Diffuse ? "diffuse" : "specular"},
+              {"radius", s.radius},
+              {"bandWidth", s.bandWidth},
+              {"magnitude", s.magnitude}};
+    o["frame"] = s.frame ? Json(*s.frame) : Json("default");
+    if (!s.light.empty()) o["light"] = s.light;
+    if (s.threshold) o["threshold"] = *s.threshold;
+    Json points = Json::array();
+    if (s.inScreenSpace) {
+      for (const glm::dvec2& p : s.screen.points) points.push_back({p.x, p.y});
+      o["centerline"] = {{"screen",
+                          {{"camera", s.screen.camera},
+                           {"resolution", {s.screen.width, s.screen.height}},
+                           {"points", points}}}};
+    } else {
+      for (const glm::dvec3& p : s.objectPoints) points.push_back({p.x, p.y, p.z});
+      o["centerline"] = {{"object", points}};
+    }
+    list.push_back(std::move(o));
+  }
+  return Json{{"strokes", list}}.dump(1) + "\n";
+}
+
 BrushSettings SettingsFor(const Stroke& stroke) {
   BrushSettings settings;
   settings.brush = stroke.brush;

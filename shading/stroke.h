@@ -62,6 +62,10 @@ constexpr size_t kMaxStrokeFileBytes = size_t(64) << 20;
 // over kMaxStrokeFileBytes, or nests JSON deeper than kMaxJsonDepth, is one error.
 std::vector<Stroke> ReadStrokeFile(const std::string& path, Diagnostics& diags);
 
+// The stroke file that ParseStrokes reads back as `strokes` (every number with all its digits,
+// so a written file re-paints the same offsets). `hdstylized serve` saves its strokes so.
+std::string FormatStrokeFile(const std::vector<Stroke>& strokes);
+
 // The brush settings of a stroke (threshold and solver options stay at their defaults).
 BrushSettings SettingsFor(const Stroke& stroke);
 

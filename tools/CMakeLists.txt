@@ -31,6 +31,21 @@ list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_PAINT_SOURCES})
 add_library(hds_paint STATIC ${HDS_PAINT_SOURCES})
 target_link_libraries(hds_paint PUBLIC hds_delegate hds_shading hds_schemas)
 
+# `hdstylized serve`: Boost.Beast (header-only) and the page, embedded (tools/serve/page).
+file(GLOB HDS_SERVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/*.cpp)
+file(GLOB HDS_PAGE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/page/*)
+set(HDS_PAGE_EMBED ${CMAKE_CURRENT_BINARY_DIR}/page_embedded.cpp)
+string(REPLACE ";" "|" HDS_PAGE_LIST "${HDS_PAGE_FILES}")
+add_custom_command(OUTPUT ${HDS_PAGE_EMBED}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HDS_PAGE_EMBED} -DFILES=${HDS_PAGE_LIST}
+          -DFUNCTION=EmbeddedPageFiles -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  VERBATIM
+  DEPENDS ${HDS_PAGE_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding the serve page")
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+list(APPEND HDS_TOOL_SOURCES ${HDS_SERVE_SOURCES} ${HDS_PAGE_EMBED})
+
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
 target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(hdstylized PRIVATE hds_paint hds_output hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)
+target_link_libraries(hdstylized PRIVATE Boost::headers Threads::Threads hds_paint hds_output hds_quality hds_delegate hds_shading hds_schemas benchmark::benchmark nlohmann_json::nlohmann_json)

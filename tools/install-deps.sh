@@ -20,6 +20,8 @@ packages=(
   clang-14 libclang-rt-14-dev      # libFuzzer + sanitizers
   slurm-wlm munge                  # the farm test's single-node Slurm (tests/farm/)
   libxml2-utils                    # xmllint: OpenCue job specs checked against its DTD
+  libboost-dev                     # Boost.Beast (HTTP + WebSocket) for `hdstylized serve`
+  chromium chromium-driver python3-selenium  # serve's browser tests: real clicks and drags
 )
 
 missing=()

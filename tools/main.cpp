@@ -18,6 +18,7 @@ const char* kUsage =
     "  render STAGE -o OUT   render frames of a stage (EXR/PNG); --help for options\n"
     "  inspect STAGE         print the composed prim tree, materials, animation, warnings\n"
     "  paint STAGE ...       apply lighting-offset brush strokes, write an offsets layer\n"
+    "  serve STAGE           the interactive lookdev and paint page (docs/serve.md); --help\n"
     "  submit STAGE -o OUT --frames SPEC --engine slurm|opencue|deadline\n"
     "                        render a sequence as farm tasks (docs/farm.md); --help\n"
     "  convert IN OUT        one layer as text (.usda/.usd) or crate (.usdc), by OUT's extension\n"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(command, "bench")) return hds::RunBench(argc - 1, argv + 1);
     if (!std::strcmp(command, "convert")) return hds::RunConvert(argc - 1, argv + 1);
     if (!std::strcmp(command, "submit")) return hds::RunSubmit(argc - 1, argv + 1);
+    if (!std::strcmp(command, "serve")) return hds::RunServe(argc - 1, argv + 1);
   } catch (const hds::Interrupted& i) {
     // Thrown from the long loops (parse, compose, sync, texture reads); outputs are written
     // whole or not at all, so whatever is on disk is complete.

@@ -118,7 +118,7 @@ int RunPaint(int argc, char** argv) {
   if (SameFile(strokesPath, outPath))
     return ReportError("paint", "--out names the stroke file '" + strokesPath + "'");
 
-  PaintSession painting(stage, stagePath);
+  PaintSession painting(stage);
   for (size_t i = 0; i < strokes.size(); ++i) {
     ThrowIfInterrupted();  // a signal between strokes ends the run before anything is written
     PaintReport report;
@@ -127,7 +127,7 @@ int RunPaint(int argc, char** argv) {
     if (!warning.empty()) std::fprintf(stderr, "hdstylized paint: warning: %s\n", warning.c_str());
     PrintReport(int(i), strokes[i], report);
   }
-  const Layer layer = painting.BuildLayer(outPath);
+  const Layer layer = painting.BuildLayer(outPath, stagePath);
   ThrowIfInterrupted();
   if (!WriteLayerFile(layer, outPath, diag)) {  // .usdc: crate; .usda/.usd: text
     PrintDiagnostics(diag);

@@ -226,8 +226,8 @@ bool BrightnessFor(const Stage& stage, const Prim& mesh, const Stroke& stroke, i
   return true;
 }
 
-// Layer metadata the stage reads from its root layer only (time range, units, default prim),
-// carried over so the output opens as the same stage with the offsets on top.
+}  // namespace
+
 void CopyStageMetadata(const Layer& input, Layer* output) {
   for (const char* key : {"defaultPrim", "upAxis", "metersPerUnit", "startTimeCode", "endTimeCode",
                           "timeCodesPerSecond", "framesPerSecond"})
@@ -235,10 +235,7 @@ void CopyStageMetadata(const Layer& input, Layer* output) {
       output->metadata[key] = it->second;
 }
 
-}  // namespace
-
-PaintSession::PaintSession(std::shared_ptr<Stage> stage, std::string stagePath)
-    : stage_(std::move(stage)), stagePath_(std::move(stagePath)) {}
+PaintSession::PaintSession(std::shared_ptr<Stage> stage) : stage_(std::move(stage)) {}
 
 bool PaintSession::Apply(const Stroke& stroke, PaintReport* report, std::string* error,
                          std::string* warning) {
@@ -337,7 +334,7 @@ std::vector<std::pair<std::string, std::string>> PaintSession::TouchedPrimvars()
   return keys;
 }
 
-Layer PaintSession::BuildLayer(const std::string& outPath) const {
+Layer PaintSession::BuildLayer(const std::string& outPath, const std::string& basePath) const {
   // Sublayers the input (relative to the output's folder) and holds the painted time samples
   // merged over what the stage already had for those primvars (a stronger layer's time
   // samples replace the weaker ones whole, so all are written).
@@ -345,7 +342,7 @@ Layer PaintSession::BuildLayer(const std::string& outPath) const {
   layer.identifier = outPath;
   CopyStageMetadata(stage_->rootLayer(), &layer);
   const fs::path outDir = fs::absolute(outPath).parent_path();
-  layer.subLayers = {fs::relative(fs::absolute(stagePath_), outDir).generic_string()};
+  layer.subLayers = {fs::relative(fs::absolute(basePath), outDir).generic_string()};
   layer.subLayerOffsets = {Reference{}};
   for (const auto& [key, track] : state_.tracks) {
     PrimSpec* over = layer.FindOrCreateOver(key.first);

@@ -21,10 +21,13 @@ namespace hds {
 // The primvar a stroke's target paints: primvars:stylized:diffuseOffset / specularOffset.
 const char* OffsetPrimvar(OffsetTarget target);
 
+// Layer metadata a stage reads from its root layer only (time range, units, default prim),
+// copied to a layer written over it so that it opens as the same stage with edits on top.
+void CopyStageMetadata(const Layer& input, Layer* output);
+
 class PaintSession {
  public:
-  // `stagePath` is the file `stage` was opened from; the layer sublayers it.
-  PaintSession(std::shared_ptr<Stage> stage, std::string stagePath);
+  explicit PaintSession(std::shared_ptr<Stage> stage);
 
   // Applies `stroke` from the offsets the strokes before it left. False with `error` (naming
   // the stroke by its index among the applied ones) and nothing changed when it cannot paint.
@@ -45,10 +48,10 @@ class PaintSession {
   // to Offsets() after an undo), in path order.
   std::vector<std::pair<std::string, std::string>> TouchedPrimvars() const;
 
-  // The layer `hdstylized paint --out outPath` writes: it sublayers the stage (relative to
-  // the output's folder), carries the root layer's stage metadata and holds every painted
-  // primvar as an over.
-  Layer BuildLayer(const std::string& outPath) const;
+  // The layer `hdstylized paint BASE --out outPath` writes: it sublayers `basePath` (the file
+  // the stage was opened from; relative to the output's folder), carries the root layer's
+  // stage metadata and holds every painted primvar as an over.
+  Layer BuildLayer(const std::string& outPath, const std::string& basePath) const;
 
  private:
   struct State {
@@ -56,7 +59,6 @@ class PaintSession {
     std::map<std::pair<std::string, std::string>, Attribute> tracks;  // (mesh, primvar)
   };
   std::shared_ptr<Stage> stage_;
-  std::string stagePath_;
   State state_;
   // Each touched primvar as the stage had it before the first stroke: where painting starts
   // from, whatever a host has since written into the stage.

@@ -17,9 +17,10 @@ add_library(hds_quality STATIC ${CMAKE_CURRENT_SOURCE_DIR}/quality/quality_prese
             ${HDS_PRESETS_EMBED})
 target_link_libraries(hds_quality PUBLIC hds_delegate PRIVATE nlohmann_json::nlohmann_json)
 
-# Frame output shared with the tests: image files (OIIO, atomic) and frame specs/patterns.
+# Frame output shared with the tests: image files (OIIO, atomic), the writer thread and frame
+# specs/patterns.
 set(HDS_OUTPUT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/image_writer.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/frame_writer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp)
 list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_OUTPUT_SOURCES})
 add_library(hds_output STATIC ${HDS_OUTPUT_SOURCES})
 target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO)

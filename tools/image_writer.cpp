@@ -45,6 +45,9 @@ FileKind KindOf(const std::string& ext) {
 
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
 
+// OpenImageIO's names for OpenEXR's compressions; pxr24, b44(a) and dwaa/dwab are lossy.
+const char* kExrCompressions = "none rle zips zip piz pxr24 b44 b44a dwaa dwab";
+
 bool ValidateLayers(const ImageLayers& image, std::string* error) {
   if (image.width <= 0 || image.height <= 0) {
     *error = "image size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -267,6 +270,15 @@ bool EncodeThroughScratchFile(const std::string& path, const ImageSpec& spec, Ty
 
 }  // namespace
 
+const char* ExrCompressions() { return kExrCompressions; }
+
+bool IsExrCompression(const std::string& name) {
+  std::istringstream names(kExrCompressions);
+  for (std::string n; names >> n;)
+    if (n == name) return true;
+  return false;
+}
+
 const ImageLayer* ImageLayers::Find(const std::string& name) const {
   for (const ImageLayer& layer : layers)
     if (layer.name == name) return &layer;
@@ -279,7 +291,8 @@ const ImageChannel* LoadedImage::Find(const std::string& name) const {
   return nullptr;
 }
 
-bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error) {
+bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error,
+                const ImageWriteOptions& options) {
   std::string message;
   auto fail = [&](const std::string& what) {
     if (error) *error = "cannot write '" + path + "': " + what;
@@ -296,9 +309,14 @@ bool WriteImage(const std::string& path, const ImageLayers& layers, std::string*
   std::vector<float> eightBitPixels;
   if (kind == FileKind::Exr) {
     PrepareExr(layers, &spec, &exrPixels);
+    if (!IsExrCompression(options.exrCompression))
+      return fail("unknown EXR compression '" + options.exrCompression + "'");
+    spec.attribute("compression", options.exrCompression);
   } else if (!PrepareEightBit(layers, ext, &spec, &eightBitPixels, &message)) {
     return fail(message);
   }
+  if (ext == ".png")
+    spec.attribute("png:compressionLevel", std::clamp(options.pngCompression, 0, 9));
 
   // Encoded into memory, then written by WriteFileAtomic: OIIO's writers do not report every
   // failed write (a PNG on a full disk closed without an error as 0 bytes, an EXR with its

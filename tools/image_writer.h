@@ -33,10 +33,25 @@ struct ImageLayers {
   const ImageLayer* Find(const std::string& name) const;
 };
 
+// zlib's level for PNG frames, measured size against time on the demo (docs/performance.md,
+// "Image output"): 6, OpenImageIO's default, took 1.2x as long for a file a third smaller.
+constexpr int kDefaultPngCompression = 1;
+
+// How files are compressed, a choice of speed against size.
+struct ImageWriteOptions {
+  int pngCompression = kDefaultPngCompression;  // 0 (stored) .. 9 (smallest)
+  std::string exrCompression = "zip";           // one of ExrCompressions()
+};
+
+// The EXR compressions `exrCompression` may name, space-separated ("none rle zips zip piz ...").
+const char* ExrCompressions();
+bool IsExrCompression(const std::string& name);
+
 // Writes `layers` to `path`, format from the extension (.exr .png .jpg .jpeg .tif .tiff).
 // On failure (a full disk included) returns false, fills `error` naming `path`, removes the
 // temporary file and leaves an existing file at `path` untouched.
-bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error);
+bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error,
+                const ImageWriteOptions& options = {});
 
 // True for the formats that hold every AOV (EXR); the others hold the color only.
 bool WritesEveryAov(const std::string& path);

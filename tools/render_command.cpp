@@ -21,6 +21,7 @@
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/frame_spec.h"
+#include "tools/frame_writer.h"
 #include "tools/image_writer.h"
 #include "tools/output_targets.h"
 #include "tools/quality/quality_preset.h"
@@ -63,8 +64,15 @@ const char* kRenderUsage =
     "                        the camera's upper left and a dim fill; on: also with its lights;\n"
     "                        off: never (a stage without lights shows its first tones)\n"
     "  --stats FILE          per-frame JSON: passes, synced prims, refined/evaluated meshes,\n"
-    "                        bytes, ms;\n"
-    "                        and the start-up's phases before the first frame\n"
+    "                        bytes, ms; the write's ms and how much of it overlapped\n"
+    "                        rendering; and the start-up's phases before the first frame\n"
+    "  --png-compression N   zlib level of PNG frames, 0 (none, fastest) to 9 (smallest)\n"
+    "                        (default: 1; 6, OpenImageIO's, took 1.2x as long for a frame\n"
+    "                        a third smaller: docs/performance.md, \"Image output\")\n"
+    "  --exr-compression C   none, rle, zips, zip (default), piz, pxr24, b44, b44a, dwaa or\n"
+    "                        dwab; pxr24, b44(a) and dwaa/dwab are lossy (docs/performance.md)\n"
+    "  --write-queue N       frames that may wait for the writer thread while the next one\n"
+    "                        renders (default: 2; 0 writes each frame before rendering on)\n"
     "  --skip-existing       leave frames whose output file exists as they are (a retried farm\n"
     "                        task renders only what is missing; outputs are renamed into place\n"
     "                        whole, so an existing name is a complete frame)\n"
@@ -96,6 +104,8 @@ struct RenderOptions {
   bool skipExisting = false;  // --skip-existing
   std::vector<std::string> aovs = {"color"};
   StageOpenOptions open;
+  ImageWriteOptions write;
+  int writeQueue = 2;  // --write-queue
 };
 
 // "WxH", each 1..32768, read as unsigned 64-bit digits so that 4294967360 is out of range
@@ -162,6 +172,15 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
       if (o->aovs.empty()) return args.Fail("--aov expects one or more of " + AovNames());
       for (const std::string& aov : o->aovs)
         if (!FindAov(aov)) return args.Fail("unknown AOV '" + aov + "' (" + AovNames() + ")");
+    } else if (a == "--png-compression") {
+      if (!args.IntValue(&o->write.pngCompression, 0, 9)) return false;
+    } else if (a == "--exr-compression") {
+      if (!args.Value(&o->write.exrCompression)) return false;
+      if (!IsExrCompression(o->write.exrCompression))
+        return args.Fail("--exr-compression expects one of " + std::string(ExrCompressions()) +
+                         ", got '" + o->write.exrCompression + "'");
+    } else if (a == "--write-queue") {
+      if (!args.IntValue(&o->writeQueue, 0, 16)) return false;
     } else if (a == "--strict") {
       o->strict = true;
     } else if (a == "--skip-existing") {
@@ -335,7 +354,7 @@ ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>&
   return layers;
 }
 
-nlohmann::json StatsJson(const FrameStats& s) {
+nlohmann::json StatsJson(const FrameStats& s, const FrameWriter::Timing& write) {
   nlohmann::json ms = nlohmann::json::object(), cpuMs = nlohmann::json::object();
   for (const auto& [phase, v] : s.ms) ms[phase] = v;
   for (const auto& [phase, v] : s.cpuMs) cpuMs[phase] = v;
@@ -351,12 +370,19 @@ nlohmann::json StatsJson(const FrameStats& s) {
           {"compiledPrograms", s.compiledPrograms},
           {"defaultLights", s.defaultLights},
           {"ms", ms},
-          {"cpuMs", cpuMs}};
+          {"cpuMs", cpuMs},
+          {"write", {{"ms", write.writeMs}, {"overlappedMs", write.overlappedMs}}}};
 }
 
 std::string FormatG(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+std::string FormatMs(double ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", ms);
   return text;
 }
 
@@ -430,12 +456,19 @@ int RunRender(int argc, char** argv) {
   if (o.strict && StopsStrictRender(frameDiag, 0, "before any frame is written")) return 1;
   startup.Mark("populate");
 
-  nlohmann::json statsFrames = nlohmann::json::array();
+  const auto sequenceStart = std::chrono::steady_clock::now();
+  std::vector<FrameStats> frameStats;  // of the frames handed to the writer, in order
+  FrameWriter writer(o.write, size_t(o.writeQueue));
+  // A render that stops at a frame still writes the frames before it: they are complete.
+  auto stopAfterWrites = [&](int code) {
+    return writer.Finish() ? code : ReportError("render", writer.error());
+  };
   std::vector<double> skipped;  // --skip-existing
   bool toldDefaultLights = false;
   RenderResult result;  // kept across frames: its image buffers are reused, not reallocated
   for (double frame : frames) {
-    ThrowIfInterrupted();  // main reports it (exit 130); the frames written are complete
+    ThrowIfInterrupted();        // main reports it (exit 130); the frames written are complete
+    if (writer.failed()) break;  // reported below; no frame is rendered for nothing
     // Checked per frame, not up front: a concurrent task (a farm retry) may finish one meanwhile.
     // Only the final name counts: WriteImage renames a complete temporary into place.
     std::error_code exists;
@@ -445,7 +478,6 @@ int RunRender(int argc, char** argv) {
       skipped.push_back(frame);
       continue;
     }
-    using Clock = std::chrono::steady_clock;
     FrameStats stats;
     stats.frame = frame;
     const bool rendered = session.Render(frame, o.request, stats, &result);
@@ -453,7 +485,7 @@ int RunRender(int argc, char** argv) {
     const size_t frameFirst = reported;
     for (; reported < frameDiag.All().size(); ++reported)
       std::fprintf(stderr, "%s\n", frameDiag.All()[reported].Format().c_str());
-    if (!rendered) return 1;
+    if (!rendered) return stopAfterWrites(1);
     if (stats.defaultLights && !toldDefaultLights) {
       std::fprintf(
           stderr,
@@ -465,22 +497,35 @@ int RunRender(int argc, char** argv) {
     if (o.strict && StopsStrictRender(frameDiag, frameFirst,
                                       "at frame " + FormatFrameNumber(frame, 1) +
                                           "; the frames before it are complete"))
-      return 1;
+      return stopAfterWrites(1);
 
-    const auto start = Clock::now();
+    // The frame's line is printed once its file is in place, so a frame is never claimed
+    // written before it is (nor after a failed write: the writer drops later frames).
     const std::string path = pattern.PathForFrame(frame);
-    if (!WriteImage(path, ToImageLayers(result, o.aovs, frame), &error))
-      return ReportError("render", error);
-    stats.AddTime("write", std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    std::fprintf(stderr, "frame %s: %.1f ms (%s) -> %s\n", FormatFrameNumber(frame, 1).c_str(),
-                 stats.TotalMs(), JoinPasses(stats.passes).c_str(), path.c_str());
-    statsFrames.push_back(StatsJson(stats));
+    const std::string line = "frame " + FormatFrameNumber(frame, 1) + ": " +
+                             FormatMs(stats.TotalMs()) + " ms (" + JoinPasses(stats.passes) + ")";
+    FrameWriter::Job job{FormatFrameNumber(frame, 1), path, ToImageLayers(result, o.aovs, frame),
+                         [line, path](double writeMs) {
+                           std::fprintf(stderr, "%s, write %s ms -> %s\n", line.c_str(),
+                                        FormatMs(writeMs).c_str(), path.c_str());
+                         }};
+    if (!writer.Submit(std::move(job))) break;  // a write failed: reported below
+    frameStats.push_back(std::move(stats));
   }
+  if (!writer.Finish()) return ReportError("render", writer.error());
+  // From the first frame's start to the last write's end: what output costs a sequence.
+  const double sequenceMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sequenceStart)
+          .count();
+  nlohmann::json statsFrames = nlohmann::json::array();
+  for (size_t i = 0; i < frameStats.size(); ++i)
+    statsFrames.push_back(StatsJson(frameStats[i], writer.timings()[i]));
   if (!o.statsFile.empty()) {
     nlohmann::json stats = {{"stage", o.stage},
                             {"renderer", renderDelegate->context().Renderer()},
                             {"startup", startup.Json()},
-                            {"frames", statsFrames}};
+                            {"frames", statsFrames},
+                            {"sequenceMs", sequenceMs}};
     if (o.skipExisting) stats["skippedFrames"] = skipped;
     if (!WriteTextFileAtomic(o.statsFile, stats.dump(2) + "\n", &error))
       return ReportError("render", error);

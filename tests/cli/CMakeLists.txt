@@ -32,10 +32,11 @@ hds_add_test(hostile_input_tests
   LABELS cli)
 add_dependencies(hostile_input_tests hdstylized)
 
-# Outputs: full disks, outputs that are inputs, checks before rendering, interrupts.
+# Outputs: full disks, outputs that are inputs, checks before rendering, interrupts, the writer
+# thread and compression options.
 hds_add_test(cli_output_tests
-  SOURCES full_disk_test.cpp output_checks_test.cpp interrupt_test.cpp
-  LIBS hds_cli_runner hds_output hds_delegate
+  SOURCES full_disk_test.cpp output_checks_test.cpp interrupt_test.cpp async_output_test.cpp
+  LIBS hds_cli_runner hds_output hds_delegate nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_output_tests hdstylized)
 

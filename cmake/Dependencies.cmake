@@ -9,6 +9,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)  # 8-bit PNG frames without OpenImageIO (tools/png_writer.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)    # crate (.usdc) sections and arrays

@@ -20,10 +20,11 @@ target_link_libraries(hds_quality PUBLIC hds_delegate PRIVATE nlohmann_json::nlo
 # Frame output shared with the tests: image files (OIIO, atomic), the writer thread and frame
 # specs/patterns.
 set(HDS_OUTPUT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/image_writer.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/png_writer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/eight_bit.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/frame_writer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp)
 list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_OUTPUT_SOURCES})
 add_library(hds_output STATIC ${HDS_OUTPUT_SOURCES})
-target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
 
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
 target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <sstream>
 
 #include "base/temporary_file.h"
+#include "tools/png_writer.h"
 
 namespace hds {
 namespace fs = std::filesystem;
@@ -303,6 +305,19 @@ bool WriteImage(const std::string& path, const ImageLayers& layers, std::string*
   if (kind == FileKind::Unsupported)
     return fail("unsupported image format '" + ext + "' (supported: " + kSupported + ")");
   if (!ValidateLayers(layers, &message)) return fail(message);
+
+  // PNG without OpenImageIO where its bytes are OpenImageIO's: with $OCIO set, OpenImageIO's
+  // "sRGB" is that config's, so it converts.
+  if (ext == ".png" && !options.pngThroughOiio && !std::getenv("OCIO") &&
+      EncodesPngWithoutOiio(layers)) {
+    std::vector<unsigned char> encoded;
+    if (!EncodePng(layers, options.pngCompression, &encoded, &message)) return fail(message);
+    if (!WriteFileAtomic(path, encoded.data(), encoded.size(), &message)) {
+      if (error) *error = message;
+      return false;
+    }
+    return true;
+  }
 
   ImageSpec spec;
   std::vector<unsigned char> exrPixels;

@@ -41,6 +41,9 @@ constexpr int kDefaultPngCompression = 1;
 struct ImageWriteOptions {
   int pngCompression = kDefaultPngCompression;  // 0 (stored) .. 9 (smallest)
   std::string exrCompression = "zip";           // one of ExrCompressions()
+  // PNG through OpenImageIO even where tools/png_writer.h writes the same bytes without it (the
+  // reference that writer is tested against).
+  bool pngThroughOiio = false;
 };
 
 // The EXR compressions `exrCompression` may name, space-separated ("none rle zips zip piz ...").

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libosd-dev                       # OpenSubdiv: refinement, stencils, limit evaluation
   libopenimageio-dev libopenexr-dev libimath-dev   # every image read and write
+  libpng-dev                       # PNG frames without loading OpenImageIO (tools/png_writer.h)
   libglm-dev                       # math, shared by C++ and the GLSL formulas
   libepoxy-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL + GL 4.5
   libopengl-dev                    # libOpenGL.so: CMake's FindOpenGL requires it with EGL

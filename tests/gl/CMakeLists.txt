@@ -15,9 +15,10 @@ hds_add_test(gl_context_tests
 # OpenImageIO pulls in ~260 shared libraries (seconds per process on a busy machine), so the
 # frame-spec tests, which need none of them, have their own binary.
 hds_add_test(gl_output_tests
-  SOURCES image_writer_test.cpp ${CMAKE_SOURCE_DIR}/tools/image_writer.cpp
+  SOURCES image_writer_test.cpp png_writer_test.cpp ${CMAKE_SOURCE_DIR}/tools/image_writer.cpp
+          ${CMAKE_SOURCE_DIR}/tools/png_writer.cpp ${CMAKE_SOURCE_DIR}/tools/eight_bit.cpp
           ${CMAKE_SOURCE_DIR}/base/temporary_file.cpp
-  LIBS OpenImageIO::OpenImageIO
+  LIBS OpenImageIO::OpenImageIO PNG::PNG
   LABELS gl)
 
 hds_add_test(gl_frame_spec_tests

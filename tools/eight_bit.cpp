@@ -95,49 +95,24 @@ float FromBits(uint32_t bits) {
   return f;
 }
 
-// A binary search per channel was 20 ns, most of a PNG frame's encoding (74 ms at 1280x720).
-// Instead: the byte at the start of each of 16256 buckets of the float's top 16 bits (1/128
-// of an octave, narrower than any gap between thresholds but the last, so at most a step or
-// two is left to walk).
-constexpr uint32_t kOne = 0x3f800000u;  // 1.0f: every threshold is at most 1
-constexpr int kBuckets = int(kOne >> 16);
-
-class Curve {
- public:
-  explicit Curve(const uint32_t* thresholdBits) {
-    for (int i = 0; i < 255; ++i) thresholds_[i] = FromBits(thresholdBits[i]);
-    for (int b = 0; b < kBuckets; ++b) {
-      const float start = FromBits(uint32_t(b) << 16);
-      start_[b] = uint8_t(std::upper_bound(thresholds_, thresholds_ + 255, start) - thresholds_);
-    }
-  }
-  uint8_t operator()(float v) const {
-    uint32_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    if (bits >> 31) return 0;      // negative (and -0, which the first threshold exceeds)
-    if (bits >= kOne) return 255;  // 1 and above, +inf, NaN: as the binary search gave
-    uint8_t byte = start_[bits >> 16];
-    while (byte < 255 && v >= thresholds_[byte]) ++byte;
-    return byte;
-  }
-
- private:
-  float thresholds_[255];
-  uint8_t start_[kBuckets];
-};
-
-const Curve& Srgb() {
-  static const Curve curve(kSrgbThresholds);
-  return curve;
-}
-const Curve& Linear() {
-  static const Curve curve(kLinearThresholds);
-  return curve;
-}
-
 }  // namespace
 
-uint8_t LinearToSrgb8(float v) { return Srgb()(v); }
-uint8_t LinearTo8(float v) { return Linear()(v); }
+EightBitCurve::EightBitCurve(const uint32_t* thresholdBits) {
+  for (int i = 0; i < 255; ++i) thresholds_[i] = FromBits(thresholdBits[i]);
+  for (uint32_t b = 0; b < (kOne >> 16); ++b) {
+    const float start = FromBits(b << 16);
+    start_[b] = uint8_t(std::upper_bound(thresholds_, thresholds_ + 255, start) - thresholds_);
+  }
+}
+
+const EightBitCurve& SrgbCurve() {
+  static const EightBitCurve curve(kSrgbThresholds);
+  return curve;
+}
+
+const EightBitCurve& LinearCurve() {
+  static const EightBitCurve curve(kLinearThresholds);
+  return curve;
+}
 
 }  // namespace hds

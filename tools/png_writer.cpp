@@ -32,14 +32,16 @@ void OnWarning(png_structp, png_const_charp) {}
 
 // One row of 8-bit pixels, converted as OpenImageIO's unpremult and colorconvert did.
 void ConvertRow(const float* in, int width, int channels, unsigned char* out) {
+  const EightBitCurve& srgb = SrgbCurve();
+  const EightBitCurve& linear = LinearCurve();
   for (int x = 0; x < width; ++x, in += channels, out += channels) {
     if (channels == 4) {
       const float a = in[3];
       const bool keep = a == 0.0f || a == 1.0f;  // unpremult leaves these pixels as they are
-      for (int c = 0; c < 3; ++c) out[c] = LinearToSrgb8(keep ? in[c] : in[c] / a);
-      out[3] = LinearTo8(a);
+      for (int c = 0; c < 3; ++c) out[c] = srgb(keep ? in[c] : in[c] / a);
+      out[3] = linear(a);
     } else {
-      for (int c = 0; c < 3; ++c) out[c] = LinearToSrgb8(in[c]);
+      for (int c = 0; c < 3; ++c) out[c] = srgb(in[c]);
     }
   }
 }

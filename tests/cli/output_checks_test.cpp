@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A progress line "frame 1: 12.3 ms (shade) -> out.png" was printed.
+// A progress line "frame 1: 12.3 ms (shade), write 4.1 ms -> out.png" was printed.
 bool RenderedAFrame(const RunResult& r) {
   return r.output.rfind("frame ", 0) == 0 || r.output.find("\nframe ") != std::string::npos;
 }

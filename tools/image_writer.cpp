@@ -47,7 +47,8 @@ FileKind KindOf(const std::string& ext) {
 
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
 
-// OpenImageIO's names for OpenEXR's compressions; pxr24, b44(a) and dwaa/dwab are lossy.
+// OpenImageIO's names for OpenEXR's compressions; pxr24 and dwaa/dwab are lossy (b44 and b44a
+// too, on half channels, the only ones they compress).
 const char* kExrCompressions = "none rle zips zip piz pxr24 b44 b44a dwaa dwab";
 
 bool ValidateLayers(const ImageLayers& image, std::string* error) {

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <sstream>
 
 #include "base/temporary_file.h"
+#include "tools/png_writer.h"
 
 namespace hds {
 namespace fs = std::filesystem;
@@ -44,6 +46,10 @@ FileKind KindOf(const std::string& ext) {
 }
 
 const char* kSupported = ".exr .png .jpg .jpeg .tif .tiff";
+
+// OpenImageIO's names for OpenEXR's compressions; pxr24 and dwaa/dwab are lossy (b44 and b44a
+// too, on half channels, the only ones they compress).
+const char* kExrCompressions = "none rle zips zip piz pxr24 b44 b44a dwaa dwab";
 
 bool ValidateLayers(const ImageLayers& image, std::string* error) {
   if (image.width <= 0 || image.height <= 0) {
@@ -267,6 +273,15 @@ bool EncodeThroughScratchFile(const std::string& path, const ImageSpec& spec, Ty
 
 }  // namespace
 
+const char* ExrCompressions() { return kExrCompressions; }
+
+bool IsExrCompression(const std::string& name) {
+  std::istringstream names(kExrCompressions);
+  for (std::string n; names >> n;)
+    if (n == name) return true;
+  return false;
+}
+
 const ImageLayer* ImageLayers::Find(const std::string& name) const {
   for (const ImageLayer& layer : layers)
     if (layer.name == name) return &layer;
@@ -279,7 +294,8 @@ const ImageChannel* LoadedImage::Find(const std::string& name) const {
   return nullptr;
 }
 
-bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error) {
+bool WriteImage(const std::string& path, const ImageLayers& layers, std::string* error,
+                const ImageWriteOptions& options) {
   std::string message;
   auto fail = [&](const std::string& what) {
     if (error) *error = "cannot write '" + path + "': " + what;
@@ -291,14 +307,32 @@ bool WriteImage(const std::string& path, const ImageLayers& layers, std::string*
     return fail("unsupported image format '" + ext + "' (supported: " + kSupported + ")");
   if (!ValidateLayers(layers, &message)) return fail(message);
 
+  // PNG without OpenImageIO where its bytes are OpenImageIO's: with $OCIO set, OpenImageIO's
+  // "sRGB" is that config's, so it converts.
+  if (ext == ".png" && !options.pngThroughOiio && !std::getenv("OCIO") &&
+      EncodesPngWithoutOiio(layers)) {
+    std::vector<unsigned char> encoded;
+    if (!EncodePng(layers, options.pngCompression, &encoded, &message)) return fail(message);
+    if (!WriteFileAtomic(path, encoded.data(), encoded.size(), &message)) {
+      if (error) *error = message;
+      return false;
+    }
+    return true;
+  }
+
   ImageSpec spec;
   std::vector<unsigned char> exrPixels;
   std::vector<float> eightBitPixels;
   if (kind == FileKind::Exr) {
     PrepareExr(layers, &spec, &exrPixels);
+    if (!IsExrCompression(options.exrCompression))
+      return fail("unknown EXR compression '" + options.exrCompression + "'");
+    spec.attribute("compression", options.exrCompression);
   } else if (!PrepareEightBit(layers, ext, &spec, &eightBitPixels, &message)) {
     return fail(message);
   }
+  if (ext == ".png")
+    spec.attribute("png:compressionLevel", std::clamp(options.pngCompression, 0, 9));
 
   // Encoded into memory, then written by WriteFileAtomic: OIIO's writers do not report every
   // failed write (a PNG on a full disk closed without an error as 0 bytes, an EXR with its

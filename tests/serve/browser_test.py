@@ -182,6 +182,48 @@ class PaintTest(ServeTestCase):
             self.assertEqual(a.read(), b.read())
 
 
+class ReloadTest(unittest.TestCase):
+    """A stage edited on disk while the page is open (a pipeline round trip)."""
+
+    def test_a_stage_changed_on_disk_is_reloaded(self):
+        folder = tempfile.mkdtemp(prefix="hds-reload-")
+        stage = os.path.join(folder, "offsets_demo.usda")
+        with open(os.path.join(ROOT, "stages/offsets_demo.usda")) as f:
+            text = f.read()
+        with open(stage, "w") as f:
+            f.write(text)
+        server = Server(stage)
+        driver = browser()
+        try:
+            driver.get(server.url)
+            wait_until_idle(driver)
+            before = pixels(driver)
+            # The lit tone of the diffuse ramp changes on disk, written whole (as a DCC saves).
+            lit = "(0.6038, 0.3424, 0.2633)"
+            self.assertIn(lit, text)
+            with open(stage + ".tmp", "w") as f:
+                f.write(text.replace(lit, "(0.1, 0.5, 0.1)"))
+            os.replace(stage + ".tmp", stage)
+            wait_for(driver, "window.hds.reloads === 1", timeout=30)
+            wait_for(driver, "window.hds.sent.size === 0")
+            n = frames(driver)
+            wait_for_new_frame(driver, n - 1)
+            wait_until_idle(driver)
+            after = pixels(driver)
+            self.assertTrue(after[2] != before[2], "the reloaded stage did not show")
+            self.assertEqual(driver.execute_script("return window.hds.errors"), [])
+            # A stage that no longer parses keeps the last one and says so.
+            with open(stage, "w") as f:
+                f.write("#usda 1.0\ndef Xform \"Broken\" {\n")
+            wait_for(driver, "window.hds.errors.length > 0", timeout=30)
+            self.assertIn("does not open", driver.execute_script(
+                "return window.hds.errors[0].message"))
+            self.assertTrue(server.alive())
+        finally:
+            driver.quit()
+            server.stop()
+
+
 def _png_luminance(path, box):
     """Mean RGB (0-255) of a box of an 8-bit PNG the CLI wrote."""
     return luminance(read_png(path), *box)

@@ -12,6 +12,7 @@
 #include "schemas/light.h"
 #include "schemas/material.h"
 #include "schemas/schema_registry.h"
+#include "schemas/stage_open.h"
 #include "schemas/xformable.h"
 #include "shading/stroke.h"
 #include "tools/cli_util.h"
@@ -138,6 +139,7 @@ LookdevSession::LookdevSession(LookdevOptions options, std::shared_ptr<Stage> st
   glm::dvec3 lo(-1.0), hi(1.0);
   session_->index().ComputeBounds(&lo, &hi);
   orbit_ = FrameBox(lo, hi);
+  layerTimes_ = LayerTimes();
 }
 
 LookdevSession::~LookdevSession() = default;
@@ -177,7 +179,7 @@ void LookdevSession::Stop() {
 }
 
 void LookdevSession::Run() {
-  auto lastChange = Clock::now();
+  auto lastChange = Clock::now(), lastCheck = Clock::now();
   while (true) {
     std::deque<Message> batch;
     {
@@ -192,6 +194,10 @@ void LookdevSession::Run() {
       batch.swap(inbox_);
     }
     for (const Message& m : batch) Handle(m);
+    if (Clock::now() - lastCheck >= std::chrono::seconds(1)) {
+      ReloadIfChanged();
+      lastCheck = Clock::now();
+    }
     if (clients_.empty()) continue;
     if (dirty_) {
       RenderAndSend(false);
@@ -503,6 +509,73 @@ bool LookdevSession::Save(ClientId client, std::string* error) {
                 {"paintBase", base}};
   server_->SendText(client, reply.dump());
   return true;
+}
+
+std::map<std::string, std::filesystem::file_time_type> LookdevSession::LayerTimes() const {
+  std::map<std::string, std::filesystem::file_time_type> times;
+  for (const std::shared_ptr<const Layer>& layer : stage_->usedLayers()) {
+    std::error_code ec;
+    const auto t = std::filesystem::last_write_time(layer->identifier, ec);
+    if (!ec) times[layer->identifier] = t;
+  }
+  return times;
+}
+
+void LookdevSession::ReloadIfChanged() {
+  if (LayerTimes() == layerTimes_) return;
+  Diagnostics diag;
+  std::shared_ptr<Stage> fresh = OpenStage(options_.stagePath, diag, StageOpenOptions{});
+  if (!fresh || diag.HasErrors()) {
+    layerTimes_ = LayerTimes();  // not again until the next change
+    SendAll(Json({{"type", "error"},
+                  {"message",
+                   "the stage changed on disk and does not open; the session keeps "
+                   "the last one: " +
+                       (diag.Errors().empty() ? std::string("unreadable")
+                                              : diag.Errors()[0].Format())}})
+                .dump());
+    return;
+  }
+  // The edits as they are now, carried over to the new stage: the look edits as one step,
+  // the strokes painted again from the new offsets.
+  std::vector<AttributeChange> looks;
+  for (const auto& [prim, name] : history_.EditedAttributes())
+    if (const Prim* p = stage_->GetPrim(prim))
+      if (const Attribute* a = p->GetAttribute(name)) looks.push_back({prim, Attribute{}, *a});
+  const std::vector<Stroke> strokes = painting_.strokes();
+  stage_ = std::move(fresh);
+  session_ = std::make_unique<RenderSession>(stage_, *renderer_);
+  painting_ = PaintSession(stage_);
+  history_ = EditHistory();
+  layerTimes_ = LayerTimes();
+  std::vector<std::string> problems;
+  std::vector<AttributeChange> carried;
+  for (AttributeChange& c : looks) {
+    const Prim* p = stage_->GetPrim(c.prim);
+    const Attribute* now = p ? p->GetAttribute(c.after.name) : nullptr;
+    c.before = now ? *now : Attribute{c.after.name, c.after.typeName};
+    std::string error;
+    if (session_->SetAttribute(c.prim, c.after, &error))
+      carried.push_back(std::move(c));
+    else
+      problems.push_back(error);
+  }
+  if (!carried.empty()) history_.Record({carried, false, 0});
+  for (const Stroke& stroke : strokes) {
+    PaintReport report;
+    std::string error;
+    if (!painting_.Apply(stroke, &report, &error)) {
+      problems.push_back(error);
+      continue;
+    }
+    history_.Record({{}, true, 0});
+  }
+  PushOffsets();
+  pick_ = RenderResult();
+  SendAll(SceneDescription().dump());
+  SendAll(Json({{"type", "reloaded"}, {"problems", problems}}).dump());
+  dirty_ = true;
+  refined_ = false;
 }
 
 nlohmann::json LookdevSession::SceneDescription() const {

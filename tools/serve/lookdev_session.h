@@ -8,6 +8,8 @@
 
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json_fwd.hpp>
@@ -69,6 +71,10 @@ class LookdevSession {
   bool Save(ClientId client, std::string* error);
   bool SetAttributes(const std::vector<AttributeChange>& changes, bool after, std::string* error);
   void PushOffsets();
+  // When a layer of the stage changed on disk (checked once a second): the stage opened
+  // again, with the session's edits and strokes applied to it again.
+  void ReloadIfChanged();
+  std::map<std::string, std::filesystem::file_time_type> LayerTimes() const;
 
   Json SceneDescription() const;
   Json MaterialDescription(const std::string& primPath) const;
@@ -95,6 +101,7 @@ class LookdevSession {
   CameraData pickCamera_;  // the camera it was seen through
   bool dirty_ = true, refined_ = false;
   std::vector<ClientId> clients_;
+  std::map<std::string, std::filesystem::file_time_type> layerTimes_;
 
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -42,6 +42,10 @@ function connect() {
     if (m.type === 'picked') return showPicked(m);
     if (m.type === 'error') { hds.errors.push(m); return log(m.message, true); }
     if (m.type === 'saved') { hds.saved = m; return log(`saved ${m.layer} and ${m.strokes}`); }
+    if (m.type === 'reloaded') {
+      hds.reloads = (hds.reloads || 0) + 1;
+      return log(`the stage changed on disk: reloaded${m.problems.length ? ' (' + m.problems.join('; ') + ')' : ''}`, m.problems.length > 0);
+    }
     if (m.type === 'painted') return log(`stroke ${m.strokes} on ${m.mesh}: ${m.changedVertices} vertices`);
   };
   socket.onclose = () => log('the server closed the connection', true);

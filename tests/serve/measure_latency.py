@@ -56,6 +56,7 @@ def main():
             wait_for(driver, f"window.hds.lastFrame.strokes === {r + 1}")
             wait_until_idle(driver)
         latencies = driver.execute_script("return window.hds.latencies")
+        render_ms = driver.execute_script("return window.hds.renderMs")
     finally:
         driver.quit()
         server.stop()
@@ -64,10 +65,13 @@ def main():
                         ("stroke", "brush stroke"), ("view", "orbit")]:
         values = latencies.get(kind, [])
         if values:
+            render = render_ms.get(kind, [0])
             report[label] = {"n": len(values), "median_ms": statistics.median(values),
-                             "p95_ms": percentile(values, 95)}
+                             "p95_ms": percentile(values, 95),
+                             "render_median_ms": statistics.median(render)}
             print(f"{label:18s} n={len(values):3d} median {statistics.median(values):7.1f} ms"
-                  f"  p95 {percentile(values, 95):7.1f} ms")
+                  f"  p95 {percentile(values, 95):7.1f} ms  (server render median"
+                  f" {statistics.median(render):6.1f} ms)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(report, f, indent=1)

@@ -263,7 +263,7 @@ bool LookdevSession::Apply(ClientId client, const Json& m, std::string* error) {
                       NumberText(range.startTimeCode) + "-" + NumberText(range.endTimeCode),
              false;
     time_ = t;
-    dirty_ = true;
+    dirty_ = pickStale_ = true;
     return true;
   }
   if (type == "set") return ApplySet(m, error);
@@ -283,7 +283,7 @@ bool LookdevSession::ApplyView(const Json& m, std::string* error) {
     if (!prim || !prim->IsA("Camera"))
       return *error = "'" + camera.substr(0, 200) + "' is not a camera of the stage", false;
     cameraPath_ = camera;
-    dirty_ = true;
+    dirty_ = pickStale_ = true;
     return true;
   }
   Orbit o = orbit_;
@@ -297,7 +297,7 @@ bool LookdevSession::ApplyView(const Json& m, std::string* error) {
     return *error = "the view needs a positive distance and a pitch inside (-90, 90)", false;
   orbit_ = o;
   cameraPath_.clear();
-  dirty_ = true;
+  dirty_ = pickStale_ = true;
   return true;
 }
 
@@ -305,6 +305,10 @@ bool LookdevSession::SetAttributes(const std::vector<AttributeChange>& changes, 
                                    std::string* error) {
   for (const AttributeChange& c : changes)
     if (!session_->SetAttribute(c.prim, after ? c.after : c.before, error)) return false;
+  for (const AttributeChange& c : changes) {
+    const Prim* prim = stage_->GetPrim(c.prim);
+    if (!prim || !IsLight(*prim)) pickStale_ = true;  // a light moves no surface
+  }
   dirty_ = true;
   return true;
 }
@@ -325,7 +329,7 @@ bool LookdevSession::ApplySet(const Json& m, std::string* error) {
   const int gesture =
       m.contains("gesture") && m["gesture"].is_number_integer() ? m["gesture"].get<int>() : 0;
   history_.Record({{change}, false, gesture});
-  dirty_ = true;
+  dirty_ = pickStale_ = true;
   return true;
 }
 
@@ -572,6 +576,7 @@ void LookdevSession::ReloadIfChanged() {
   }
   PushOffsets();
   pick_ = RenderResult();
+  pickStale_ = true;
   SendAll(SceneDescription().dump());
   SendAll(Json({{"type", "reloaded"}, {"problems", problems}}).dump());
   dirty_ = true;
@@ -647,7 +652,8 @@ void LookdevSession::RenderAndSend(bool idle) {
   request.resolution = options_.resolution;
   request.supersample = idle ? options_.idleSupersample : 1;
   request.expectLightEdits = true;
-  if (!idle) {
+  const bool pick = !idle && pickStale_;
+  if (pick) {
     request.SetAov("id");
     request.SetAov("position");
     request.SetAov("depth");
@@ -672,10 +678,11 @@ void LookdevSession::RenderAndSend(bool idle) {
                 .dump());
     return;
   }
-  if (!idle) {
+  if (pick) {
     pickCamera_ = request.freeCamera ? *request.freeCamera
                                      : session_->index().cameras().at(cameraPath_).data();
     pick_ = result;
+    pickStale_ = false;
   }
   Json passes = stats.passes;
   Json info = {{"type", "frame"},

@@ -100,6 +100,9 @@ class LookdevSession {
   RenderResult pick_;      // AOVs of the last interactive frame: picking and strokes
   CameraData pickCamera_;  // the camera it was seen through
   bool dirty_ = true, refined_ = false;
+  // The pick AOVs change only when what is seen moves (view, time, geometry edits): light
+  // drags and strokes render color alone.
+  bool pickStale_ = true;
   std::vector<ClientId> clients_;
   std::map<std::string, std::filesystem::file_time_type> layerTimes_;
 

@@ -39,6 +39,11 @@ class SocketSession : public std::enable_shared_from_this<SocketSession> {
 
   void Accept(http::request<http::string_body> request) {
     ws_.read_message_max(kMaxClientMessageBytes);
+    // A frame is a small text message then a large binary one: without TCP_NODELAY, Nagle's
+    // algorithm holds the second behind the client's delayed ACK of the first (tens of ms).
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().set_option(tcp::no_delay(true), ignored);
+    ws_.auto_fragment(false);
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.async_accept(request,
                      beast::bind_front_handler(&SocketSession::OnAccept, shared_from_this()));

@@ -6,6 +6,7 @@
 const hds = {
   scene: null, frames: 0, relitFrames: 0, lastFrame: null, picked: null, errors: [], saved: null,
   latencies: {},   // message type -> [ms from input event to the frame drawn]
+  renderMs: {},    // message type -> [ms the server took to render the frames showing it]
   sent: new Map(), // seq -> {kind, t0}
 };
 window.hds = hds;
@@ -64,6 +65,7 @@ function drawFrame(buffer) {
   hds.lastFrame = m;
   if (m.relit) hds.relitFrames++;
   // The latency of every input this frame is the first to show (interactive frames only).
+  if (m.supersample === 1) (hds.renderMs[m.kind] = hds.renderMs[m.kind] || []).push(m.ms);
   if (m.supersample === 1)
     for (const [s, sent] of hds.sent)
       if (s <= m.seq) {

@@ -205,10 +205,8 @@ class ReloadTest(unittest.TestCase):
                 f.write(text.replace(lit, "(0.1, 0.5, 0.1)"))
             os.replace(stage + ".tmp", stage)
             wait_for(driver, "window.hds.reloads === 1", timeout=30)
-            wait_for(driver, "window.hds.sent.size === 0")
-            n = frames(driver)
-            wait_for_new_frame(driver, n - 1)
-            wait_until_idle(driver)
+            # The server sends the frames of the new stage after saying so.
+            wait_for_new_frame(driver, frames(driver), supersample=2)
             after = pixels(driver)
             self.assertTrue(after[2] != before[2], "the reloaded stage did not show")
             self.assertEqual(driver.execute_script("return window.hds.errors"), [])

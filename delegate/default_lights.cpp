@@ -6,13 +6,7 @@ namespace {
 // A distant light whose local -Z (its direction of travel) is `travel` in camera space.
 LightData CameraDistantLight(const char* path, const glm::dmat4& cameraToWorld, glm::dvec3 travel,
                              float intensity) {
-  const glm::dvec3 w = -glm::normalize(travel);  // the light's +Z points back at its source
-  const glm::dvec3 u = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), w));
-  const glm::dvec3 v = glm::cross(w, u);
-  glm::dmat4 local(1.0);
-  local[0] = glm::dvec4(u, 0.0);
-  local[1] = glm::dvec4(v, 0.0);
-  local[2] = glm::dvec4(w, 0.0);
+  const glm::dmat4 local = LightRotationToward(-travel);
   LightData light;
   light.path = path;
   light.type = LightType::Distant;

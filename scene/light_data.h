@@ -39,4 +39,8 @@ struct LightData {
   glm::dvec3 Position() const;
 };
 
+// A rotation whose +Z is `towardSource` (normalized here): the orientation of a light that
+// travels along -towardSource, since a light shines along its local -Z.
+glm::dmat4 LightRotationToward(const glm::dvec3& towardSource);
+
 }  // namespace hds

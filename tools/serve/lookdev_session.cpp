@@ -95,19 +95,6 @@ bool ValueFromJson(const Json& j, const Attribute& shape, Value* out, std::strin
   return false;
 }
 
-// A world rotation whose +Z is `towardLight` (a light shines along its -Z).
-glm::dmat4 AimedRotation(const glm::dvec3& towardLight) {
-  const glm::dvec3 z = glm::normalize(towardLight);
-  const glm::dvec3 helper = std::fabs(z.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-  const glm::dvec3 x = glm::normalize(glm::cross(helper, z));
-  const glm::dvec3 y = glm::cross(z, x);
-  glm::dmat4 m(1.0);
-  m[0] = glm::dvec4(x, 0.0);
-  m[1] = glm::dvec4(y, 0.0);
-  m[2] = glm::dvec4(z, 0.0);
-  return m;
-}
-
 Value MatrixValue(const glm::dmat4& m) {
   std::vector<double> n;
   for (int row = 0; row < 4; ++row)
@@ -347,7 +334,7 @@ bool LookdevSession::ApplyLight(const Json& m, std::string* error) {
   const glm::dmat4 world = ComputeWorldTransform(*light, time_);
   const glm::dmat4 parent =
       light->parent() ? ComputeWorldTransform(*light->parent(), time_) : glm::dmat4(1.0);
-  glm::dmat4 aimed = AimedRotation(toward);
+  glm::dmat4 aimed = LightRotationToward(toward);
   aimed[3] = world[3];
   if (ReadLight(*light, time_).type != LightType::Distant) {
     const double reach = std::max(glm::length(glm::dvec3(world[3]) - orbit_.target), 1e-6);

@@ -8,9 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The static libraries also link into the Python extension module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HDS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HDS_BUILD_TESTS "Build the test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(Dependencies)
@@ -36,7 +39,6 @@ add_subdirectory(shading)
 add_subdirectory(delegate)
 add_subdirectory(tools)
 
-option(HDS_BUILD_TESTS "Build the test suite" ON)
 if(HDS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -17,12 +17,16 @@ add_library(hds_quality STATIC ${CMAKE_CURRENT_SOURCE_DIR}/quality/quality_prese
             ${HDS_PRESETS_EMBED})
 target_link_libraries(hds_quality PUBLIC hds_delegate PRIVATE nlohmann_json::nlohmann_json)
 
-# Frame output shared with the tests: image files (OIIO, atomic) and frame specs/patterns.
+# Frame output shared with the tests and the Python module: image files (OIIO, atomic), frame
+# specs/patterns, a frame's AOVs as image layers and its stats as JSON, the outputs-are-not-inputs
+# check.
 set(HDS_OUTPUT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/image_writer.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/frame_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame_images.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/frame_stats_json.cpp ${CMAKE_CURRENT_SOURCE_DIR}/output_targets.cpp)
 list(REMOVE_ITEM HDS_TOOL_SOURCES ${HDS_OUTPUT_SOURCES})
 add_library(hds_output STATIC ${HDS_OUTPUT_SOURCES})
-target_link_libraries(hds_output PUBLIC hds_base PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(hds_output PUBLIC hds_base hds_delegate nlohmann_json::nlohmann_json
+                      PRIVATE OpenImageIO::OpenImageIO)
 
 add_executable(hdstylized ${HDS_TOOL_SOURCES})
 target_compile_definitions(hdstylized PRIVATE HDS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -17,6 +17,8 @@ packages=(
   libzip-dev                       # .usdz packages (zip archives), see docs/crate.md
   libgtest-dev libbenchmark-dev    # tests and benchmarks
   python3 python3-matplotlib       # stage generators; plots of the accuracy report
+  pybind11-dev python3-dev python3-numpy   # the Python module (python/): bindings, numpy AOVs
+  python3-pytest python3-openimageio       # its tests: pytest, the CLI's EXRs read from Python
   clang-14 libclang-rt-14-dev      # libFuzzer + sanitizers
   slurm-wlm munge                  # the farm test's single-node Slurm (tests/farm/)
   libxml2-utils                    # xmllint: OpenCue job specs checked against its DTD

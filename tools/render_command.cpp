@@ -14,13 +14,14 @@
 #include "base/temporary_file.h"
 #include "delegate/aov.h"
 #include "delegate/render_session.h"
-#include "schemas/render_settings.h"
 #include "schemas/stage.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/frame_images.h"
 #include "tools/frame_spec.h"
+#include "tools/frame_stats_json.h"
 #include "tools/image_writer.h"
 #include "tools/output_targets.h"
 #include "tools/quality/quality_preset.h"
@@ -242,47 +243,15 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
   return true;
 }
 
-// A quality preset fills what no flag set: flags win over the preset, and the preset over
-// RenderSettings (it sets the request and the level, which the settings only default).
-void ApplyQualityPreset(const QualityPreset& p, RenderOptions* o) {
-  if (o->subdiv < 0) {
-    if (p.limitTessellation > 0)
-      o->limitTessellation = p.limitTessellation;
-    else
-      o->subdiv = p.subdivisionLevel;
-  }
-  if (o->request.supersample == 0) o->request.supersample = p.supersample;
-  if (!o->edgeMethodGiven) {
-    o->request.edgeMethod = p.edgeMethod;
-    if (o->request.edgeSamples == 0) o->request.edgeSamples = p.edgeSamples;
-  }
-  if (!o->precisionGiven) o->request.precision = p.precision;
-  o->request.litSphereFilter = p.litSphereFilter;
-}
-
 // --quality, else the stage's stylized:quality; false (after one message) for a bad token.
 bool ResolveQuality(const Stage& stage, RenderOptions* o) {
-  std::string token = o->quality;
-  std::string source = "--quality";
-  if (token.empty()) {
-    const double start = stage.timeRange().startTimeCode;
-    if (std::optional<RenderSettingsData> settings = ReadRenderSettings(stage, start)) {
-      token = settings->quality;
-      if (const Prim* prim = stage.GetPrim(settings->path)) {
-        const SourceLocation& where = prim->where();
-        source = where.file + ":" + std::to_string(where.line) + ": " + settings->path +
-                 ": stylized:quality";
-      }
-    }
-  }
-  if (token.empty()) return true;
-  std::optional<Quality> quality = ParseQuality(token);
+  std::optional<QualityPreset> preset;
   std::string error;
-  QualityPreset preset;
-  if (!quality) error = source + " = \"" + token + "\" is not one of preview, lookdev, final";
-  if (quality && !QualityPresetFor(*quality, &preset, &error)) error = "built-in " + error;
-  if (!error.empty()) return ReportError("render", error), false;
-  ApplyQualityPreset(preset, o);
+  if (!ResolveQualityPreset(stage, o->quality, "--quality", &preset, &error))
+    return ReportError("render", error), false;
+  if (preset)
+    ApplyQualityPreset(*preset, o->edgeMethodGiven, o->precisionGiven, &o->request, &o->subdiv,
+                       &o->limitTessellation);
   return true;
 }
 
@@ -301,57 +270,6 @@ bool StopsStrictRender(const Diagnostics& diag, size_t from, const std::string& 
     return true;
   }
   return false;
-}
-
-ImageLayers ToImageLayers(const RenderResult& r, const std::vector<std::string>& aovs,
-                          double frame) {
-  ImageLayers layers;
-  layers.width = r.width;
-  layers.height = r.height;
-  for (const std::string& aov : aovs) {
-    const AovDescriptor* descriptor = FindAov(aov);  // names were checked when parsed
-    const std::vector<float>* values = r.Values(aov);
-    if (!descriptor || !values) continue;
-    ImageLayer layer;
-    layer.name = aov;
-    layer.channels = descriptor->channels;
-    if (descriptor->storage == AovStorage::Uint) {
-      layer.storage = ChannelStorage::Uint;  // ids: exact above 2^24
-      layer.uintValues.reserve(values->size());
-      for (float v : *values) layer.uintValues.push_back(uint32_t(v + 0.5f));
-    } else {
-      layer.values = *values;
-    }
-    layers.layers.push_back(std::move(layer));
-  }
-  layers.metadata["hds:frame"] = FormatFrameNumber(frame, 1);
-  // The id -> prim map belongs with the id AOV (EXR only): one attribute, line N naming id N,
-  // instead of an attribute per prim in every file (5.3 MB for 100k meshes at 32x32).
-  if (std::find(aovs.begin(), aovs.end(), "id") != aovs.end()) {
-    std::string map;
-    for (const std::string& path : r.primPaths) map += path + "\n";
-    layers.metadata["hds:idPrims"] = map;
-  }
-  return layers;
-}
-
-nlohmann::json StatsJson(const FrameStats& s) {
-  nlohmann::json ms = nlohmann::json::object(), cpuMs = nlohmann::json::object();
-  for (const auto& [phase, v] : s.ms) ms[phase] = v;
-  for (const auto& [phase, v] : s.cpuMs) cpuMs[phase] = v;
-  return {{"frame", s.frame},
-          {"passes", s.passes},
-          {"syncedPrims", s.syncedPrims},
-          {"refinedMeshes", s.refinedMeshes},
-          {"refinements", s.refinedMeshes.size()},
-          {"instances", s.instances},
-          {"prototypes", s.instancedMeshes},
-          {"evaluatedMeshes", s.evaluatedMeshes},
-          {"uploadedBytes", s.uploadedBytes},
-          {"compiledPrograms", s.compiledPrograms},
-          {"defaultLights", s.defaultLights},
-          {"ms", ms},
-          {"cpuMs", cpuMs}};
 }
 
 std::string FormatG(double v) {

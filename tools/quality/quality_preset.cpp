@@ -4,6 +4,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "schemas/render_settings.h"
+
 namespace hds {
 
 const std::map<std::string, std::string>& EmbeddedQualityPresetFiles();  // quality_embedded.cpp
@@ -98,6 +100,55 @@ const std::string& EmbeddedQualityPresets() {
 
 bool QualityPresetFor(Quality quality, QualityPreset* preset, std::string* error) {
   return QualityPresetFromJson(EmbeddedQualityPresets(), quality, preset, error);
+}
+
+bool ResolveQualityPreset(const Stage& stage, const std::string& token,
+                          const std::string& tokenSource, std::optional<QualityPreset>* preset,
+                          std::string* error) {
+  preset->reset();
+  std::string name = token;
+  std::string source = tokenSource;
+  if (name.empty()) {
+    const double start = stage.timeRange().startTimeCode;
+    if (std::optional<RenderSettingsData> settings = ReadRenderSettings(stage, start)) {
+      name = settings->quality;
+      if (const Prim* prim = stage.GetPrim(settings->path)) {
+        const SourceLocation& where = prim->where();
+        source = where.file + ":" + std::to_string(where.line) + ": " + settings->path +
+                 ": stylized:quality";
+      }
+    }
+  }
+  if (name.empty()) return true;
+  std::optional<Quality> quality = ParseQuality(name);
+  if (!quality) {
+    *error = source + " = \"" + name + "\" is not one of preview, lookdev, final";
+    return false;
+  }
+  QualityPreset p;
+  if (!QualityPresetFor(*quality, &p, error)) {
+    *error = "built-in " + *error;
+    return false;
+  }
+  *preset = p;
+  return true;
+}
+
+void ApplyQualityPreset(const QualityPreset& p, bool edgeMethodGiven, bool precisionGiven,
+                        RenderRequest* request, int* subdiv, int* limitTessellation) {
+  if (*subdiv < 0) {
+    if (p.limitTessellation > 0)
+      *limitTessellation = p.limitTessellation;
+    else
+      *subdiv = p.subdivisionLevel;
+  }
+  if (request->supersample == 0) request->supersample = p.supersample;
+  if (!edgeMethodGiven) {
+    request->edgeMethod = p.edgeMethod;
+    if (request->edgeSamples == 0) request->edgeSamples = p.edgeSamples;
+  }
+  if (!precisionGiven) request->precision = p.precision;
+  request->litSphereFilter = p.litSphereFilter;
 }
 
 }  // namespace hds

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "delegate/render_request.h"
+#include "schemas/stage.h"
 
 namespace hds {
 
@@ -36,5 +37,18 @@ bool QualityPresetFromJson(const std::string& json, Quality quality, QualityPres
 bool QualityPresetFor(Quality quality, QualityPreset* preset, std::string* error);
 // The embedded presets.json text.
 const std::string& EmbeddedQualityPresets();
+
+// The preset a render of `stage` uses: `token` (given as `tokenSource`: "--quality", Python's
+// "quality="; "" for none), else the RenderSettings' stylized:quality. True with *preset
+// empty when neither names one; false with *error (naming the option, or the settings prim's
+// file, line and attribute) for a token that is no preset.
+bool ResolveQualityPreset(const Stage& stage, const std::string& token,
+                          const std::string& tokenSource, std::optional<QualityPreset>* preset,
+                          std::string* error);
+// Fills what no explicit setting set: flags win over the preset and the preset over the
+// RenderSettings (it sets the request and the level, which the settings only default).
+// `subdiv` -1 and `request` fields 0 mean unset; edge method and precision have no such value.
+void ApplyQualityPreset(const QualityPreset& preset, bool edgeMethodGiven, bool precisionGiven,
+                        RenderRequest* request, int* subdiv, int* limitTessellation);
 
 }  // namespace hds

@@ -1,0 +1,124 @@
+"""RenderSession: frames as numpy arrays, the same pixels and files as `hdstylized render`, the
+same change tracking (a light-only frame relights), the GIL released while rendering."""
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import hdstylized
+
+RES = (160, 90)
+
+
+def read_exr(path):
+    import OpenImageIO as oiio
+
+    image = oiio.ImageInput.open(str(path))
+    assert image, oiio.geterror()
+    spec = image.spec()
+    pixels = image.read_image(format=oiio.FLOAT)
+    image.close()
+    return list(spec.channelnames), np.asarray(pixels, dtype=np.float32)
+
+
+def test_shapes_and_dtypes(demo):
+    session = hdstylized.RenderSession(demo, resolution=RES)
+    frame = session.render(1, aovs=["color", "depth", "normal", "position", "id"])
+    w, h = RES
+    assert frame["color"].shape == (h, w, 4) and frame["color"].dtype == np.float32
+    assert frame["depth"].shape == (h, w, 1) and frame["depth"].dtype == np.float32
+    assert frame["normal"].shape == (h, w, 3) and frame["position"].shape == (h, w, 3)
+    assert frame["id"].shape == (h, w, 1) and frame["id"].dtype == np.uint32
+    ids = set(np.unique(frame["id"]).tolist()) - {0}
+    assert ids and all(1 <= i <= len(session.prim_paths) for i in ids)
+    assert "/Demo/Creature/Geom/Head" in [session.prim_paths[i - 1] for i in ids]
+    assert np.isfinite(frame["color"]).all() and frame["color"][..., 3].max() == 1.0
+    assert session.render(1).keys() == {"color"}
+
+
+def test_pixels_match_the_cli_exr(demo, cli, tmp_path):
+    exr = tmp_path / "cli.0001.exr"
+    cli("render", "stages/demo.usda", "--frames", "1", "--res", "x".join(map(str, RES)),
+        "-o", tmp_path / "cli.####.exr", "--aov", "color,depth")
+    channels, pixels = read_exr(exr)
+    frame = hdstylized.RenderSession(demo, resolution=RES).render(1, aovs=["color", "depth"])
+    for name, aov, index in [("R", "color", 0), ("G", "color", 1), ("B", "color", 2),
+                             ("A", "color", 3), ("Z", "depth", 0)]:
+        assert np.array_equal(pixels[..., channels.index(name)], frame[aov][..., index]), name
+
+
+def test_written_files_match_the_cli(demo, cli, tmp_path):
+    cli("render", "stages/demo.usda", "--frames", "5", "--res", "x".join(map(str, RES)),
+        "-o", tmp_path / "cli.####.png")
+    session = hdstylized.RenderSession(demo, resolution=RES)
+    session.render(5, out=str(tmp_path / "py.png"))
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.0005.png").read_bytes()
+    with pytest.raises(ValueError):
+        session.render(5, aovs=["depth"], out=str(tmp_path / "py.png"))
+    with pytest.raises(hdstylized.Error) as raised:  # checked before rendering, as `render -o`
+        session.render(5, out=str(tmp_path / "missing" / "x.png"))
+    assert "missing" in str(raised.value)
+
+
+def test_quality_preset_matches_the_cli(demo, cli, tmp_path):
+    cli("render", "stages/demo.usda", "--frames", "1", "--res", "64x36", "--quality", "preview",
+        "-o", tmp_path / "q.####.exr")
+    channels, pixels = read_exr(tmp_path / "q.0001.exr")
+    frame = hdstylized.RenderSession(demo, resolution=(64, 36), quality="preview").render(1)
+    assert np.array_equal(pixels[..., channels.index("R")], frame["color"][..., 0])
+
+
+def test_light_only_sequence_relights(root):
+    stage = hdstylized.Stage.open(str(root / "stages" / "demo_lighting.usda"))
+    session = hdstylized.RenderSession(stage, resolution=RES)
+    assert session.stats() is None
+    first = session.render(1)
+    s1 = session.stats()
+    assert not s1["relit"] and "relight" not in s1["passes"] and s1["refinedMeshes"]
+    relit = session.render(2)
+    s2 = session.stats()
+    assert s2["relit"] and "relight" in s2["passes"]
+    assert s2["refinedMeshes"] == [] and s2["evaluatedMeshes"] == [] and s2["frame"] == 2
+    assert s2["syncedPrims"] == ["/Demo/Lights/Key"]
+    assert not np.array_equal(first["color"], relit["color"])
+    # The relit pixels are the drawn frame's.
+    drawn = hdstylized.RenderSession(stage, resolution=RES, relight=False)
+    drawn.render(1)
+    assert np.array_equal(drawn.render(2)["color"], relit["color"])
+    assert not drawn.stats()["relit"]
+
+
+def test_live_edit_syncs_only_the_edited_prim(demo):
+    session = hdstylized.RenderSession(demo, resolution=RES)
+    before = session.render(1)["color"]
+    session.set_value("/Demo/Lights/Key", "inputs:intensity", 0.25)
+    after = session.render(1)["color"]
+    assert session.stats()["syncedPrims"] == ["/Demo/Lights/Key"]
+    assert after[..., :3].sum() < before[..., :3].sum()
+
+
+def test_the_gil_is_released_while_rendering(demo):
+    session = hdstylized.RenderSession(demo, resolution=(640, 360), supersample=2)
+    session.render(1)  # compiles the programs: the timed frames only draw
+    ticks, stop = [], threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.0005)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        start = time.monotonic()
+        session.render(5)
+        end = time.monotonic()
+    finally:
+        stop.set()
+        thread.join()
+    assert end - start > 0.05, "the frame is too quick to tell"
+    # Ticks in the middle of the frame: the other thread ran while render() was in C++.
+    middle = [t for t in ticks if start + 0.25 * (end - start) < t < start + 0.75 * (end - start)]
+    assert len(middle) >= 5

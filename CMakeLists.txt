@@ -38,13 +38,15 @@ add_subdirectory(schemas)
 add_subdirectory(shading)
 add_subdirectory(delegate)
 add_subdirectory(tools)
-# The Python module links the libraries above into a shared object that the system Python
-# loads; a sanitizer build's would need the sanitizer runtime preloaded into Python.
-if(NOT HDS_SANITIZE)
-  add_subdirectory(python)
-endif()
 
 if(HDS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module links the libraries above into a shared object that the system Python
+# loads (its pytest suite registers after enable_testing); a sanitizer build's module would need
+# the sanitizer runtime preloaded into Python.
+if(NOT HDS_SANITIZE)
+  add_subdirectory(python)
 endif()

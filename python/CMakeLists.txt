@@ -19,8 +19,14 @@ target_link_libraries(hds_python PRIVATE hds_output hds_quality hds_delegate hds
 # The stubs beside the module, so editors completing against the build folder find them.
 configure_file(hdstylized.pyi ${CMAKE_CURRENT_BINARY_DIR}/hdstylized.pyi COPYONLY)
 
-install(TARGETS hds_python LIBRARY DESTINATION ${Python3_SITEARCH})
-install(FILES hdstylized.pyi DESTINATION ${Python3_SITEARCH})
+# sysconfig's platlib: on Debian /usr/local/lib/python3.X/dist-packages, on the system Python's
+# path and outside what dpkg manages (FindPython's Python3_SITEARCH is Debian's /usr/lib one).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE HDS_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(HDS_PYTHON_INSTALL_DIR "${HDS_PYTHON_PLATLIB}" CACHE PATH
+    "Where cmake --install puts the hdstylized module (default: the Python's platlib)")
+install(TARGETS hds_python LIBRARY DESTINATION ${HDS_PYTHON_INSTALL_DIR})
+install(FILES hdstylized.pyi DESTINATION ${HDS_PYTHON_INSTALL_DIR})
 
 if(HDS_BUILD_TESTS)
   # The pytest suite drives the module and compares with the hdstylized binary's outputs.

@@ -100,7 +100,7 @@ def test_live_edit_syncs_only_the_edited_prim(demo):
 
 
 def test_the_gil_is_released_while_rendering(demo):
-    session = hdstylized.RenderSession(demo, resolution=(640, 360), supersample=2)
+    session = hdstylized.RenderSession(demo, resolution=(1280, 720), supersample=2)
     session.render(1)  # compiles the programs: the timed frames only draw
     ticks, stop = [], threading.Event()
 
@@ -111,14 +111,18 @@ def test_the_gil_is_released_while_rendering(demo):
 
     thread = threading.Thread(target=count)
     thread.start()
+    calls = []
     try:
-        start = time.monotonic()
-        session.render(5)
-        end = time.monotonic()
+        for frame in (5, 9, 13):
+            start = time.monotonic()
+            session.render(frame)
+            calls.append((start, time.monotonic()))
     finally:
         stop.set()
         thread.join()
-    assert end - start > 0.05, "the frame is too quick to tell"
-    # Ticks in the middle of the frame: the other thread ran while render() was in C++.
-    middle = [t for t in ticks if start + 0.25 * (end - start) < t < start + 0.75 * (end - start)]
+    assert sum(end - start for start, end in calls) > 0.05, "the frames are too quick to tell"
+    # Ticks in the middle of a frame: the other thread ran while render() was in C++ (holding
+    # the GIL, it would get none there).
+    middle = [t for t in ticks for start, end in calls
+              if start + 0.25 * (end - start) < t < start + 0.75 * (end - start)]
     assert len(middle) >= 5

@@ -1,11 +1,11 @@
 // hdstylized: render, inspect, paint and benchmark stylized USD stages.
-#include <malloc.h>
 
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 
+#include "base/frame_heap.h"
 #include "base/interrupt.h"
 #include "tools/commands.h"
 
@@ -32,12 +32,7 @@ int main(int argc, char** argv) {
   // (exit 130, a message). Before main, while the ~260 shared libraries load, no handler can
   // exist yet and a signal takes the default action.
   hds::InstallInterruptHandlers();
-  // Each frame llvmpipe bins its draws, and the image writer converts, in memory freed at the
-  // frame's end. With glibc's defaults the heap gives it back to the kernel and the next frame
-  // faults it in again as zeroed pages: 10–15 ms of a 26–38 ms Lambert frame, 210 ms of a 300 ms
-  // EXR write at 1080p (docs/performance.md). Kept, each frame reuses the last one's memory.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  hds::KeepHeapBetweenFrames();  // each frame reuses the last one's memory
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -36,6 +36,12 @@ class RenderDelegate {
   ~RenderDelegate();
 
   const EglContext& context() const { return *context_; }
+  // Leaves the GL context current on no thread, so that the next Render may come from another
+  // one (Render makes it current again): the Python module's sessions, used from any thread.
+  // Whoever then deletes GPU resources outside Render (a render index's meshes, with its
+  // session) makes it current on its thread first.
+  void ReleaseContext() { context_->ReleaseCurrent(); }
+  bool MakeContextCurrent(std::string* error) { return context_->MakeCurrent(error); }
 
   // Renders `index` (already synced for the frame's time) into `result`. False, with errors in
   // `diag`, when a requested camera does not exist or a shader cannot be built.

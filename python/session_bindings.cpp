@@ -43,11 +43,22 @@ std::shared_ptr<SharedRenderer> AcquireRenderer() {
     r->delegate = RenderDelegate::Create(&error);
   }
   if (!r->delegate) throw Failure{"no OpenGL 4.5 context: " + error, {}};
+  r->delegate->ReleaseContext();  // current on no thread: sessions render from any
   shared = r;
   return r;
 }
 
 struct PySession {
+  ~PySession() {
+    if (!session) return;
+    // The index's GPU meshes are deleted in the shared context, which is current on no thread
+    // between frames.
+    std::lock_guard<std::mutex> gl(renderer->mutex);
+    renderer->delegate->MakeContextCurrent(nullptr);
+    session.reset();
+    renderer->delegate->ReleaseContext();
+  }
+
   std::shared_ptr<PyStage> stage;
   std::shared_ptr<SharedRenderer> renderer;
   std::unique_ptr<RenderSession> session;
@@ -206,6 +217,7 @@ py::dict Render(PySession& s, std::optional<double> time, const std::vector<std:
     {
       std::lock_guard<std::mutex> gl(s.renderer->mutex);
       rendered = s.session->Render(frame, request, stats, &s.result);
+      s.renderer->delegate->ReleaseContext();  // the next frame may come from another thread
     }
     if (rendered && out) {
       const auto start = std::chrono::steady_clock::now();

@@ -126,3 +126,19 @@ def test_the_gil_is_released_while_rendering(demo):
     middle = [t for t in ticks for start, end in calls
               if start + 0.25 * (end - start) < t < start + 0.75 * (end - start)]
     assert len(middle) >= 5
+
+
+def test_sessions_render_from_any_thread(demo):
+    first = hdstylized.RenderSession(demo, resolution=(64, 36))
+    expected = first.render(3)["color"]
+    results = {}
+
+    def work():
+        results["other"] = hdstylized.RenderSession(demo, resolution=(64, 36)).render(3)["color"]
+        results["first"] = first.render(3)["color"]
+
+    thread = threading.Thread(target=work)
+    thread.start()
+    thread.join()
+    assert np.array_equal(results["other"], expected) and np.array_equal(results["first"], expected)
+    assert np.array_equal(first.render(3)["color"], expected)

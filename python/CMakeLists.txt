@@ -11,11 +11,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(hds_python MODULE module.cpp errors.cpp values.cpp stage_bindings.cpp
-                    session_bindings.cpp)
+                    session_bindings.cpp paint_bindings.cpp)
 set_target_properties(hds_python PROPERTIES OUTPUT_NAME hdstylized
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(hds_python PRIVATE hds_output hds_quality hds_delegate hds_shading
-                      hds_schemas)
+target_link_libraries(hds_python PRIVATE hds_paint hds_output hds_quality hds_delegate
+                      hds_shading hds_schemas)
 # The stubs beside the module, so editors completing against the build folder find them.
 configure_file(hdstylized.pyi ${CMAKE_CURRENT_BINARY_DIR}/hdstylized.pyi COPYONLY)
 

@@ -15,4 +15,5 @@ PYBIND11_MODULE(hdstylized, m) {
   hds::python::BindErrors(m);
   hds::python::BindStage(m);
   hds::python::BindSession(m);
+  hds::python::BindPaint(m);
 }

@@ -12,7 +12,7 @@ import hdstylized
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
 
 
-@pytest.mark.parametrize("name", ["turntable.py", "material_qc.py"])
+@pytest.mark.parametrize("name", ["turntable.py", "material_qc.py", "paint_patch.py"])
 def test_example_runs_and_is_documented(root, tmp_path, name):
     source = (EXAMPLES / name).read_text()
     assert f"```python\n{source.rstrip()}\n```" in (root / "docs" / "python.md").read_text()

@@ -68,7 +68,8 @@ py::dict Paint(const std::shared_ptr<PyStage>& stage, const py::object& strokes,
       if (!warning.empty()) warnings.push_back(warning);
     }
   }
-  for (const std::string& w : warnings) PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1);
+  for (const std::string& w : warnings)  // as `paint` warns; an error under -W error
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) < 0) throw py::error_already_set();
   if (!error.empty()) throw Failure{error, {}};
   if (out) {
     if (!WriteLayerFile(session.BuildLayer(*out), *out, diag))  // .usdc: crate; else text

@@ -16,7 +16,38 @@ from selenium.webdriver.common.by import By
 
 sys.path.insert(0, os.path.dirname(__file__))
 from browser_test import drag  # noqa: E402
-from serve_fixture import Server, browser, wait_for, wait_until_idle  # noqa: E402
+from serve_fixture import ROOT, Server, browser, wait_for, wait_until_idle  # noqa: E402
+
+
+def dense_sphere_stage(folder, n=71):
+    """A stage with one sphere of 6·n² ≈ 30k vertices (n = 71), no subdivision, a toon ramp,
+    a distant light and a camera: the brush-stroke case of issue 19."""
+    sys.path.insert(0, os.path.join(ROOT, "stages", "generators"))
+    import shapes
+    from usdatext import Path, Prim, Token, camera, connect_surface, layer_text, render_settings
+    from usdatext import toon_material
+    cage = shapes.cube_sphere(n)
+    world = Prim("Xform", "World")
+    mesh = world.child(Prim("Mesh", "Dense"))
+    mesh.attr("uniform token", "subdivisionScheme", Token("none"))
+    mesh.attr("int[]", "faceVertexCounts", cage.counts, per_line=32)
+    mesh.attr("int[]", "faceVertexIndices", cage.indices, per_line=32)
+    mesh.attr("point3f[]", "points", cage.points, digits=5, per_line=8)
+    mesh.rel("material:binding", "/World/Looks/Toon")
+    looks = world.child(Prim("Scope", "Looks"))
+    mat = toon_material("Toon", [(0.2, 0.16, 0.3), (0.8, 0.62, 0.55)], [-1.0, 0.0])
+    looks.child(connect_surface(mat, "/World/Looks/Toon"))
+    key = world.child(Prim("DistantLight", "Key"))
+    key.attr("float", "xformOp:rotateY", 60.0)
+    key.attr("uniform token[]", "xformOpOrder", [Token("xformOp:rotateY")])
+    world.child(camera("Camera", (0.0, 0.0, 4.0), (0.0, 0.0, 0.0), focal_length=50.0))
+    text = layer_text([world, render_settings(Path("/World/Camera"), resolution=(960, 540),
+                                              subdivision_level=0)],
+                      doc="30k-vertex sphere for serve's stroke latency", default_prim="World")
+    path = os.path.join(folder, "dense_sphere.usda")
+    with open(path, "w") as f:
+        f.write(text)
+    return path, len(cage.points)
 
 
 def percentile(values, p):
@@ -60,9 +91,31 @@ def main():
     finally:
         driver.quit()
         server.stop()
+    # Strokes on the 30k-vertex sphere (the demo's head has 1,178 cage vertices).
+    import tempfile
+    stage, vertices = dense_sphere_stage(tempfile.mkdtemp(prefix="hds-dense-"))
+    server = Server(stage)
+    driver = browser()
+    try:
+        driver.get(server.url)
+        wait_until_idle(driver, timeout=120)
+        overlay = driver.find_element(By.ID, "overlay")
+        driver.find_element(By.CSS_SELECTOR, "button[data-mode=paint]").click()
+        for r in range(args.rounds):
+            drag(driver, overlay, (420, 200 + 10 * r), (520, 230 + 10 * r), steps=4)
+            wait_for(driver, f"window.hds.lastFrame.strokes === {r + 1}", timeout=60)
+            wait_until_idle(driver)
+        dense = driver.execute_script("return window.hds")
+        latencies["stroke30k"] = dense["latencies"].get("stroke", [])
+        render_ms["stroke30k"] = dense["renderMs"].get("stroke", [0])
+        print(f"(the dense sphere has {vertices} vertices; errors: {dense['errors']})")
+    finally:
+        driver.quit()
+        server.stop()
     report = {}
     for kind, label in [("light", "light drag"), ("set", "material control"),
-                        ("stroke", "brush stroke"), ("view", "orbit")]:
+                        ("stroke", "brush stroke"), ("stroke30k", "stroke, 30k verts"),
+                        ("view", "orbit")]:
         values = latencies.get(kind, [])
         if values:
             render = render_ms.get(kind, [0])

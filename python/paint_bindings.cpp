@@ -72,7 +72,8 @@ py::dict Paint(const std::shared_ptr<PyStage>& stage, const py::object& strokes,
     if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) < 0) throw py::error_already_set();
   if (!error.empty()) throw Failure{error, {}};
   if (out) {
-    if (!WriteLayerFile(session.BuildLayer(*out, stage->path), *out, diag))  // .usdc: crate; else text
+    if (!WriteLayerFile(session.BuildLayer(*out, stage->path), *out,
+                        diag))  // .usdc: crate; else text
       ThrowDiagnostics("cannot write '" + *out + "'", diag);
   }
   return OffsetsOf(session);

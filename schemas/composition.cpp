@@ -7,8 +7,8 @@
 #include <unordered_set>
 
 #include "base/interrupt.h"
-#include "schemas/layer_file.h"
 #include "base/path_util.h"
+#include "schemas/layer_file.h"
 #include "schemas/usda_parser.h"
 
 namespace hds {

@@ -152,10 +152,17 @@ class RenderSession:
         strict: bool = False,
     ) -> None: ...
     def render(
-        self, time: float | None = None, aovs: Sequence[Aov] = ("color",), out: str | None = None
+        self,
+        time: float | None = None,
+        aovs: Sequence[Aov] = ("color",),
+        out: str | None = None,
+        background: bool = False,
     ) -> dict[str, npt.NDArray[np.float32] | npt.NDArray[np.uint32]]:
         """{aov: (height, width, channels)}: float32, 'id' uint32. out= also writes the file
-        `hdstylized render -o` writes. Releases the GIL while rendering."""
+        `hdstylized render -o` writes; background=True writes it on a writer thread (see
+        finish()). Releases the GIL while rendering."""
+    def finish(self) -> None:
+        """Waits for the background writes; raises Error naming a frame that failed."""
     def set_value(self, prim: str, attribute: str, value: Any) -> None:
         """A live edit; the next frame re-syncs only what it changes."""
     def stats(self) -> dict[str, Any] | None:

@@ -17,6 +17,7 @@
 #include "tools/frame_images.h"
 #include "tools/frame_spec.h"
 #include "tools/frame_stats_json.h"
+#include "tools/frame_writer.h"
 #include "tools/image_writer.h"
 #include "tools/output_targets.h"
 #include "tools/quality/quality_preset.h"
@@ -53,6 +54,7 @@ struct PySession {
     if (!session) return;
     // The index's GPU meshes are deleted in the shared context, which is current on no thread
     // between frames.
+    if (writer) writer->Finish();  // frames already handed over are written, not dropped
     std::lock_guard<std::mutex> gl(renderer->mutex);
     renderer->delegate->MakeContextCurrent(nullptr);
     session.reset();
@@ -69,6 +71,9 @@ struct PySession {
   std::optional<FrameStats> stats;
   size_t reported = 0;                           // session diagnostics already seen by a frame
   std::optional<std::vector<StageFile>> inputs;  // what out= may not overwrite, read once
+  // render(out=, background=True): frames written on the CLI's writer thread (as `render`
+  // writes them), so the next frame renders meanwhile; finish() waits for them.
+  std::unique_ptr<FrameWriter> writer;
 };
 
 bool ParseDefaultLights(const std::string& v, DefaultLightsMode* mode) {
@@ -188,7 +193,7 @@ py::array AovArray(const RenderResult& r, const AovDescriptor& aov) {
 }
 
 py::dict Render(PySession& s, std::optional<double> time, const std::vector<std::string>& aovs,
-                std::optional<std::string> out) {
+                std::optional<std::string> out, bool background) {
   if (aovs.empty()) throw py::value_error("aovs expects one or more of " + AovNames());
   RenderRequest request = s.request;
   for (const std::string& aov : aovs) {
@@ -219,7 +224,12 @@ py::dict Render(PySession& s, std::optional<double> time, const std::vector<std:
       rendered = s.session->Render(frame, request, stats, &s.result);
       s.renderer->delegate->ReleaseContext();  // the next frame may come from another thread
     }
-    if (rendered && out) {
+    if (rendered && out && background) {
+      if (!s.writer) s.writer = std::make_unique<FrameWriter>(ImageWriteOptions{}, 2);
+      written = s.writer->Submit(
+          {FormatFrameNumber(frame, 1), *out, ToImageLayers(s.result, aovs, frame), nullptr});
+      if (!written) error = s.writer->error();
+    } else if (rendered && out) {
       const auto start = std::chrono::steady_clock::now();
       written = WriteImage(*out, ToImageLayers(s.result, aovs, frame), &error);
       stats.AddTime("write", std::chrono::duration<double, std::milli>(
@@ -270,12 +280,27 @@ void BindSession(py::module_& m) {
            "the quality preset. strict=True raises on what `render --strict` stops on.")
       .def("render", &Render, py::arg("time") = py::none(),
            py::arg("aovs") = std::vector<std::string>{"color"}, py::arg("out") = py::none(),
+           py::arg("background") = false,
            "Renders the frame at `time` (default: the stage's start time code) and returns "
            "{aov: numpy array (height, width, channels)}, rows top-down: 'color' RGBA linear "
            "(premultiplied), 'depth' 1, 'normal' 3, 'position' 3 as float32, 'id' 1 as uint32 "
            "(N names prim_paths[N-1]; 0 is background). out=PATH also writes the frame as "
            "`hdstylized render -o PATH` writes it (.exr: every AOV; .png/.jpg/.tif: color). "
-           "The GIL is released while the frame renders.")
+           "background=True hands the file to a writer thread (as `render` does: two frames "
+           "may wait) and returns at once; a failed write raises on the next render or in "
+           "finish(). The GIL is released while the frame renders.")
+      .def(
+          "finish",
+          [](PySession& s) {
+            bool ok = true;
+            {
+              py::gil_scoped_release release;
+              ok = !s.writer || s.writer->Finish();
+            }
+            if (!ok) throw Failure{s.writer->error(), {}};
+          },
+          "Waits until every frame render(out=, background=True) handed over is written; "
+          "raises hdstylized.Error naming the first frame that could not be.")
       .def(
           "set_value",
           [](PySession& s, const std::string& prim, const std::string& attribute,

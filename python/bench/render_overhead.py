@@ -29,7 +29,8 @@ import sys, hdstylized
 stage_path, frames, pattern = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 session = hdstylized.RenderSession(hdstylized.Stage.open(stage_path))
 for frame in range(1, frames + 1):
-    session.render(frame, out=pattern % frame)
+    session.render(frame, out=pattern % frame, background=True)  # as the CLI: a writer thread
+session.finish()
 """
 
 

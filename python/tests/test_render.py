@@ -62,6 +62,25 @@ def test_written_files_match_the_cli(demo, cli, tmp_path):
     assert "missing" in str(raised.value)
 
 
+def test_background_writes_are_the_cli_files(demo, cli, tmp_path):
+    cli("render", "stages/demo.usda", "--frames", "5-6", "--res", "x".join(map(str, RES)),
+        "-o", tmp_path / "cli.####.png")
+    session = hdstylized.RenderSession(demo, resolution=RES)
+    for frame in (5, 6):
+        session.render(frame, out=str(tmp_path / f"bg.{frame}.png"), background=True)
+    session.finish()
+    for frame in (5, 6):
+        assert (tmp_path / f"bg.{frame}.png").read_bytes() == \
+            (tmp_path / f"cli.000{frame}.png").read_bytes()
+    # The output is checked before rendering, as for render(out=) (the writer thread's own
+    # failures, named by frame, are the CLI's: tests/cli/async_output_test.cpp).
+    (tmp_path / "taken.png").mkdir()
+    with pytest.raises(hdstylized.Error) as raised:
+        session.render(7, out=str(tmp_path / "taken.png"), background=True)
+    assert "taken.png" in str(raised.value)
+    session.finish()
+
+
 def test_quality_preset_matches_the_cli(demo, cli, tmp_path):
     cli("render", "stages/demo.usda", "--frames", "1", "--res", "64x36", "--quality", "preview",
         "-o", tmp_path / "q.####.exr")

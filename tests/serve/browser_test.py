@@ -2,6 +2,7 @@
 with real mouse input (WebDriver actions) on the page the server serves."""
 
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -11,8 +12,9 @@ from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 
 sys.path.insert(0, os.path.dirname(__file__))
-from serve_fixture import (HDS, ROOT, Server, browser, frames, luminance, pixels,  # noqa: E402
-                           read_png, wait_for, wait_for_new_frame, wait_until_idle)
+from serve_fixture import (HDS, ROOT, Server, browser, close_browser, frames,  # noqa: E402
+                           luminance, pixels, read_png, wait_for, wait_for_new_frame,
+                           wait_until_idle)
 
 
 def drag(driver, element, start, end, steps=12):
@@ -40,7 +42,7 @@ class ServeTestCase(unittest.TestCase):
         self.overlay = self.driver.find_element(By.ID, "overlay")
 
     def tearDown(self):
-        self.driver.quit()
+        close_browser(self.driver)
         self.server.stop()
 
     def click(self, element_id):
@@ -218,8 +220,9 @@ class ReloadTest(unittest.TestCase):
                 "return window.hds.errors[0].message"))
             self.assertTrue(server.alive())
         finally:
-            driver.quit()
+            close_browser(driver)
             server.stop()
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 def _png_luminance(path, box):

@@ -16,7 +16,8 @@ from selenium.webdriver.common.by import By
 
 sys.path.insert(0, os.path.dirname(__file__))
 from browser_test import drag  # noqa: E402
-from serve_fixture import ROOT, Server, browser, wait_for, wait_until_idle  # noqa: E402
+from serve_fixture import (ROOT, Server, browser, close_browser, wait_for,  # noqa: E402
+                           wait_until_idle)
 
 
 def dense_sphere_stage(folder, n=71):
@@ -89,7 +90,7 @@ def main():
         latencies = driver.execute_script("return window.hds.latencies")
         render_ms = driver.execute_script("return window.hds.renderMs")
     finally:
-        driver.quit()
+        close_browser(driver)
         server.stop()
     # Strokes on the 30k-vertex sphere (the demo's head has 1,178 cage vertices).
     import tempfile
@@ -110,7 +111,7 @@ def main():
         render_ms["stroke30k"] = dense["renderMs"].get("stroke", [0])
         print(f"(the dense sphere has {vertices} vertices; errors: {dense['errors']})")
     finally:
-        driver.quit()
+        close_browser(driver)
         server.stop()
     report = {}
     for kind, label in [("light", "light drag"), ("set", "material control"),

@@ -54,14 +54,23 @@ class Server:
 
 
 def browser():
+    """Headless Chromium with a profile of its own; close_browser() removes it."""
+    profile = tempfile.mkdtemp(prefix="hds-chromium-")
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"
     for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
                  "--no-first-run", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--window-size=1600,900",
-                 "--user-data-dir=" + tempfile.mkdtemp(prefix="hds-chromium-")]:
+                 "--user-data-dir=" + profile]:
         options.add_argument(flag)
-    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    driver.hds_profile = profile
+    return driver
+
+
+def close_browser(driver):
+    driver.quit()
+    shutil.rmtree(driver.hds_profile, ignore_errors=True)
 
 
 def wait_for(driver, script, timeout=60.0, message=""):

@@ -46,3 +46,10 @@ hds_add_test(cli_instancing_tests
   LIBS hds_cli_runner hds_output hds_delegate nlohmann_json::nlohmann_json
   LABELS cli)
 add_dependencies(cli_instancing_tests hdstylized)
+
+# `hdstylized serve`'s start-up refusals (the page itself: tests/serve/, in a browser).
+hds_add_test(cli_serve_tests
+  SOURCES serve_cli_test.cpp
+  LIBS hds_cli_runner
+  LABELS cli serve)
+add_dependencies(cli_serve_tests hdstylized)

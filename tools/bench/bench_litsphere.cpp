@@ -1,6 +1,6 @@
 // The light-space Lit-Sphere shading pass against the plain toon pass (thesis Table 6.2: 32 - 120
-// fps for 3.4k - 27k-vertex models on a Quadro 600). Generated UV spheres of ~3.4k and ~27k
-// vertices fill the frame at 1920×1080 (HDS_BENCH_RES overrides, e.g. 960x540); each iteration
+// fps for 3.4k - 27k-vertex models on a Quadro 600). Generated UV spheres of the table's four
+// sizes fill the frame at 1920×1080 (HDS_BENCH_RES overrides, e.g. 960x540); each iteration
 // renders the same steady frame once with a StylizedLitSphere material (diffuse + specular maps,
 // Blinn, highlight transform, rim, one light) and once with a two-tone StylizedToon material with
 // a highlight ramp. Counters: the "shade" pass ms (FrameStats::ms) of each and their ratio
@@ -156,9 +156,12 @@ void LitSphereVsToon(benchmark::State& state) {
   state.counters["litsphere_fps"] = litTotal > 0 ? 1000.0 * n / litTotal : 0.0;
 }
 
-// 83 × 41 slices × stacks: 84 · 42 = 3528 vertices; 232 × 116: 233 · 117 = 27261 vertices.
+// Table 6.2's four models (3,400, 8,001, 19,985 and 26,850 vertices) as slices × stacks:
+// 84 · 42 = 3,528; 127 · 64 = 8,128; 199 · 100 = 19,900; 233 · 117 = 27,261 vertices.
 BENCHMARK(LitSphereVsToon)
     ->Args({83, 41})
+    ->Args({126, 63})
+    ->Args({198, 99})
     ->Args({232, 116})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

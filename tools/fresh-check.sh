@@ -70,6 +70,11 @@ rootfs="$work/root"
 mkdir -p "$rootfs"
 tar -C "$rootfs" -xf "$tarball"
 cp /etc/resolv.conf "$rootfs/etc/resolv.conf" 2>/dev/null || true
+# A Debian machine has /etc/hosts (its installer or container runtime writes it); debootstrap
+# leaves none, and without it "localhost" does not resolve (Selenium and chromedriver, in the
+# browser tests, connect to it by name).
+[ -e "$rootfs/etc/hosts" ] ||
+  printf '127.0.0.1\tlocalhost\n::1\tlocalhost ip6-localhost ip6-loopback\n' >"$rootfs/etc/hosts"
 # Only the repository, as a user gets it: a clone of one commit with no folder beside it.
 git clone -q --no-local "$root" "$rootfs/root/hdStylized"
 git -C "$rootfs/root/hdStylized" checkout -q "$(git -C "$root" rev-parse "$rev")"

@@ -55,6 +55,11 @@ class Server:
 
 def browser():
     """Headless Chromium with a profile of its own; close_browser() removes it."""
+    try:
+        socket.getaddrinfo("localhost", None)
+    except socket.gaierror as e:
+        raise RuntimeError("'localhost' does not resolve (is /etc/hosts missing?): Selenium "
+                           "and chromedriver connect to it by name") from e
     profile = tempfile.mkdtemp(prefix="hds-chromium-")
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"

@@ -159,12 +159,6 @@ void LookdevSession::Close(ClientId client) {
   wake_.notify_one();
 }
 
-void LookdevSession::Stop() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  stop_ = true;
-  wake_.notify_one();
-}
-
 void LookdevSession::Run() {
   auto lastChange = Clock::now(), lastCheck = Clock::now();
   while (true) {
@@ -172,12 +166,13 @@ void LookdevSession::Run() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       const bool refinePending = !refined_ && !clients_.empty();
-      auto ready = [&] { return stop_ || !inbox_.empty() || InterruptSignal() != 0; };
+      // The wait ends at least every 200 ms, so a signal stops the loop promptly.
+      auto ready = [&] { return !inbox_.empty() || InterruptSignal() != 0; };
       if (refinePending)
         wake_.wait_until(lock, lastChange + kIdleDelay, ready);
       else
         wake_.wait_for(lock, std::chrono::milliseconds(200), ready);
-      if (stop_ || InterruptSignal() != 0) return;
+      if (InterruptSignal() != 0) return;
       batch.swap(inbox_);
     }
     for (const Message& m : batch) Handle(m);

@@ -43,9 +43,8 @@ class LookdevSession {
   void Post(ClientId client, std::string text);
   void Close(ClientId client);
 
-  // Render thread: applies messages and renders until Stop() (or a signal).
+  // Render thread: applies messages and renders until a signal (SIGINT, SIGTERM).
   void Run();
-  void Stop();
 
   // The files Save writes.
   std::string lookPath() const;
@@ -109,7 +108,6 @@ class LookdevSession {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Message> inbox_;
-  bool stop_ = false;
 };
 
 }  // namespace hds

@@ -16,6 +16,9 @@ const std::vector<AovDescriptor>& AovDescriptors() {
       {"id", {"id"}, AovStorage::Uint},
       // World-space surface position (picking).
       {"position", {"P.X", "P.Y", "P.Z"}, AovStorage::Float},
+      // Ink lines (docs/lines.md): coverage in [0, 1] before the line's opacity, and the line
+      // type (1 outline, 2 crease, 3 material, 4 object, 5 intersection; 0 = none).
+      {"lines", {"lines.coverage", "lines.type"}, AovStorage::Float},
   };
   return kAovs;
 }
@@ -38,6 +41,7 @@ const std::vector<float>* RenderResult::Values(const std::string& name) const {
   if (name == "normal") return &normal;
   if (name == "id") return &id;
   if (name == "position") return &position;
+  if (name == "lines") return &lines;
   return nullptr;
 }
 

@@ -63,13 +63,28 @@ std::map<std::string, PixelRect> MaterialRects(const RenderIndex& index,
   return rects;
 }
 
-PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
-                           const glm::dvec3& eye, int width, int height) {
+namespace {
+template <class Uses>
+PixelRect RectOfMaterials(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
+                          const glm::dvec3& eye, int width, int height, Uses uses) {
   PixelRect rect;
   for (const auto& [path, materialRect] :
        MaterialRects(index, clipFromEyeRelative, eye, width, height))
-    if (index.MaterialFor(path).usesEdgeField()) rect = PixelRect::Union(rect, materialRect);
+    if (uses(index.MaterialFor(path))) rect = PixelRect::Union(rect, materialRect);
   return rect;
+}
+}  // namespace
+
+PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
+                           const glm::dvec3& eye, int width, int height) {
+  return RectOfMaterials(index, clipFromEyeRelative, eye, width, height,
+                         [](const MaterialPrim& m) { return m.usesEdgeField(); });
+}
+
+PixelRect LineMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
+                           const glm::dvec3& eye, int width, int height) {
+  return RectOfMaterials(index, clipFromEyeRelative, eye, width, height,
+                         [](const MaterialPrim& m) { return m.usesLines(); });
 }
 
 }  // namespace hds

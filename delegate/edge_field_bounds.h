@@ -1,7 +1,8 @@
 #pragma once
 // Screen rectangles of what materials can cover. Only materials that use the edge field read
 // d_E, so the field passes run inside those materials' rectangle (grown by the field's reach)
-// instead of over the whole frame; the relight pass runs each material inside its own.
+// instead of over the whole frame; the line pass likewise around the line materials; the
+// relight pass runs each material inside its own.
 
 #include <glm/glm.hpp>
 #include <map>
@@ -41,6 +42,9 @@ std::map<std::string, PixelRect> MaterialRects(const RenderIndex& index,
 
 // The union of MaterialRects over the materials that use the edge field.
 PixelRect EdgeMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
+                           const glm::dvec3& eye, int width, int height);
+// The same over the materials that draw ink lines.
+PixelRect LineMaterialRect(const RenderIndex& index, const glm::dmat4& clipFromEyeRelative,
                            const glm::dvec3& eye, int width, int height);
 
 }  // namespace hds

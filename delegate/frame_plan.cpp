@@ -55,9 +55,12 @@ void PlanPasses(const RenderIndex& index, const RenderRequest& request, FramePla
       if (material.usesEdgeField())
         frame->widestEdge =
             std::max(frame->widestEdge, material.EdgeWidthPixels(float(frame->internalHeight)));
+      frame->widestLine =
+          std::max(frame->widestLine, material.WidestLinePixels(float(frame->internalHeight)));
     }
   }
   frame->edgeField = frame->widestEdge > 0.0f && !request.bareLambert;
+  frame->lines = frame->widestLine > 0.0f && !request.bareLambert;
   // An empty image from a stage whose every mesh was rejected (or that has none) is an error
   // in the pipeline's eyes, though not in a renderer's: hidden meshes do not count.
   if (validMeshes == 0) {
@@ -78,7 +81,8 @@ void PlanPasses(const RenderIndex& index, const RenderRequest& request, FramePla
   frame->captureKey = {frame->internalWidth,       frame->internalHeight, frame->AovTargets(),
                        request.precision,          request.edgeMethod,    request.edgeSamples,
                        frame->viewProjection,      frame->viewRotation,   frame->eye,
-                       frame->camera.orthographic, index.surfaceVersion()};
+                       frame->camera.orthographic, index.surfaceVersion(),
+                       (frame->lines ? 1 : 0) | (frame->aovLines ? 2 : 0)};
 }
 
 }  // namespace
@@ -108,6 +112,7 @@ bool PlanFrame(const RenderIndex& index, const RenderRequest& request, FramePlan
   frame->aovNormal = request.Wants("normal");
   frame->aovPosition = request.Wants("depth") || request.Wants("position");
   frame->aovId = request.Wants("id");
+  frame->aovLines = request.Wants("lines");
   frame->edgeSettings = settings.edge;
   frame->edgeSamples =
       std::max(1, request.edgeSamples > 0 ? request.edgeSamples : settings.edge.samples);

@@ -40,9 +40,13 @@ struct FramePlan {
   float widestEdge = 0.0f;  // pixels at the internal resolution
   int edgeSamples = 1;      // the sparse method's M
   EdgeFieldSettings edgeSettings;
+  // Ink lines run (a drawn opaque material has lines), as wide as the widest one can be.
+  bool lines = false;
+  float widestLine = 0.0f;  // pixels at the internal resolution, width curves included
   // The AOV attachments (1: normal, 2: position + depth, 3: id): all of them exist when any
   // AOV is requested, only the requested ones are drawn, cleared and read back.
   bool aovNormal = false, aovPosition = false, aovId = false;
+  bool aovLines = false;  // the lines AOV: the last attachment of the shading and resolve targets
   bool transparent = false;  // a blended range is drawn: the transparent pass runs
   // The frame may be relit from a kept surface capture with this key (all toon, nothing
   // blended, relighting not turned off); whether it is depends on the GPU side's capture.
@@ -60,8 +64,11 @@ struct FramePlan {
     std::vector<bool> written = {true};
     if (Aovs()) written.insert(written.end(), {aovNormal, aovPosition, aovId});
     if (capture) written.insert(written.end(), kCaptureTargetCount, true);
+    if (aovLines) written.push_back(true);
     return written;
   }
+  // The g-buffer is drawn for the edge field and for lines.
+  bool GeometryBuffer() const { return edgeField || lines; }
   int AovTargets() const { return (aovNormal ? 1 : 0) | (aovPosition ? 2 : 0) | (aovId ? 4 : 0); }
   bool Aovs() const { return AovTargets() != 0; }
   int CaptureFirst() const { return Aovs() ? 4 : 1; }  // the capture's first color attachment

@@ -2,6 +2,7 @@
 
 #include "delegate/shader_variant.h"
 #include "delegate/shading_uniforms.h"
+#include "shading/line_style.h"
 #include "shading/surface_look.h"
 
 namespace hds {
@@ -78,6 +79,12 @@ float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
   const float thickness =
       IsLitSphere() ? material_.litSphere.edgeThickness : material_.toon.edgeThickness;
   return sl::hdsEdgeWidthPixels(thickness, imageHeight);
+}
+
+float MaterialPrim::WidestLinePixels(float imageHeight) const {
+  if (!usesLines()) return 0.0f;
+  return sl::hdsEdgeWidthPixels(material_.lines.width, imageHeight) *
+         MaxWidthScale(material_.lines);
 }
 
 std::vector<std::string> MaterialPrim::VariantDefines(

@@ -37,6 +37,11 @@ class MaterialPrim {
   bool usesToneEffects() const;
   // The edge field width in pixels for an image `imageHeight` lines high.
   float EdgeWidthPixels(float imageHeight) const;
+  // Ink lines (shading/line_style.h); usesLines: any line type is drawn.
+  const sl::LineStyle& lineStyle() const { return material_.lines; }
+  bool usesLines() const { return material_.lines.types != 0; }
+  // The widest line this material can draw, in pixels for an image `imageHeight` lines high.
+  float WidestLinePixels(float imageHeight) const;
 
   // The #defines of this material's shading program for `lights` (delegate/shader_variant.h).
   std::vector<std::string> VariantDefines(const std::vector<sl::ShadingLight>& lights) const;

@@ -24,14 +24,20 @@ double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
 }
 
 // Color target formats of the shading pass: color, then the AOVs when asked for, then the
-// surface capture when kept (pass_toon.frag.glsl's locations).
-std::vector<GLenum> ShadeFormats(const RenderRequest& r, bool aovs, bool capture = false) {
-  std::vector<GLenum> formats = {r.precision == ColorPrecision::Float16 ? GLenum(GL_RGBA16F)
-                                                                        : GLenum(GL_RGBA32F)};
-  if (aovs) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_R32F});
+// surface capture when kept (pass_toon.frag.glsl's locations), then the lines AOV
+// (FramePlan::LinesLocation).
+std::vector<GLenum> ShadeFormats(const FramePlan& frame, bool capture) {
+  std::vector<GLenum> formats = {frame.request->precision == ColorPrecision::Float16
+                                     ? GLenum(GL_RGBA16F)
+                                     : GLenum(GL_RGBA32F)};
+  if (frame.Aovs()) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_R32F});
   if (capture) formats.insert(formats.end(), {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32F});
+  if (frame.aovLines) formats.push_back(GL_RG32F);
   return formats;
 }
+
+// The lines AOV is the last attachment of the shading and resolve targets (ShadeFormats).
+int LinesAttachment(const GlFramebuffer& target) { return target.ColorCount() - 1; }
 
 bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& formats, bool depth,
                   std::string* error, bool stencil = false) {
@@ -162,6 +168,7 @@ std::unique_ptr<RenderDelegate> RenderDelegate::Create(std::string* error) {
   rd->shaders_ = std::make_unique<ShaderCache>();
   rd->image_ = std::make_unique<ImagePass>();
   rd->edgeField_ = std::make_unique<EdgeFieldPass>();
+  rd->lines_ = std::make_unique<LinePass>();
   return rd;
 }
 
@@ -174,6 +181,7 @@ RenderDelegate::~RenderDelegate() {
   shadeTarget_ = GlFramebuffer();
   resolveTarget_ = GlFramebuffer();
   edgeField_.reset();
+  lines_.reset();
   image_.reset();
   shaders_.reset();
 }
@@ -216,8 +224,11 @@ const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRol
 
 bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePlan& frame,
                                         Diagnostics& diag, FrameStats& stats, std::string* error) {
-  if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight,
-                    {GL_RGBA32F, GL_R32F}, true, error))
+  // Lines tell prims apart too: the prim ids.
+  std::vector<GLenum> formats = {GL_RGBA32F, GL_R32F};
+  if (frame.lines) formats.push_back(GL_R32F);
+  if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight, formats, true,
+                    error))
     return false;
   const GlProgram* program =
       shaders_->Get("pass_mesh.vert.glsl", "pass_gbuffer.frag.glsl", {}, error);
@@ -225,6 +236,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePla
   geometryBuffer_.Bind();
   geometryBuffer_.ClearColor(0, glm::vec4(0.0f));
   geometryBuffer_.ClearColor(1, glm::vec4(-1.0f));
+  if (frame.lines) geometryBuffer_.ClearColor(2, glm::vec4(0.0f));
   geometryBuffer_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -258,6 +270,8 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePla
       }
       auto id = frame.materialIds.find(range.materialPath);
       drawn->SetUniform("uMaterialId", id == frame.materialIds.end() ? 0.0f : id->second);
+      auto primId = frame.primIds.find(mesh.get());
+      drawn->SetUniform("uPrimId", primId == frame.primIds.end() ? 0.0f : primId->second);
       DrawRange(*drawn, *mesh, model, range, frame.CountsOf(*mesh));
       if (drawn != program) use(*program);
     }
@@ -359,15 +373,19 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
 bool RenderDelegate::DrawShading(const RenderIndex& index, const FramePlan& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
   if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
-                    ShadeFormats(*frame.request, frame.Aovs(), frame.capture), true, error,
-                    frame.capture))
+                    ShadeFormats(frame, frame.capture), true, error, frame.capture))
     return false;
   shadeTarget_.Bind();
-  const std::vector<bool> written = frame.Written();
+  std::vector<bool> written = frame.Written();
   shadeTarget_.DrawOnly(written);  // also after a relight frame, which drew color only
   // The capture is read only where the stencil holds a material slot: it needs no clear.
   for (int i = 0; i < (frame.capture ? frame.CaptureFirst() : shadeTarget_.ColorCount()); ++i)
     if (written[i]) shadeTarget_.ClearColor(i, glm::vec4(0.0f));
+  if (frame.aovLines) {  // cleared for frames without lines; the line pass draws it
+    shadeTarget_.ClearColor(LinesAttachment(shadeTarget_), glm::vec4(0.0f));
+    written[LinesAttachment(shadeTarget_)] = false;
+    shadeTarget_.DrawOnly(written);
+  }
   shadeTarget_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -505,12 +523,40 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FramePlan& frame, s
   return ok;
 }
 
+bool RenderDelegate::DrawLines(const RenderIndex& index, const FramePlan& frame,
+                               std::string* error) {
+  LinePassInputs in;
+  in.geometry = geometryBuffer_.ColorTexture(0);
+  in.material = geometryBuffer_.ColorTexture(1);
+  in.prim = geometryBuffer_.ColorTexture(2);
+  in.styles.resize(1);  // slot 0: no material
+  for (const auto& [path, slot] : frame.materialIds) {
+    if (int(slot) >= int(in.styles.size())) in.styles.resize(int(slot) + 1);
+    in.styles[int(slot)] = index.MaterialFor(path).lineStyle();
+  }
+  in.projection = frame.camera.projection;
+  in.viewRotation = frame.viewRotation;
+  in.orthographic = frame.camera.orthographic;
+  in.lights = frame.lights;
+  in.widestLine = frame.widestLine;
+  in.rect = LineMaterialRect(index, glm::dmat4(frame.viewProjection), frame.eye,
+                             frame.internalWidth, frame.internalHeight)
+                .Grown(int(std::ceil(0.5f * frame.widestLine)) + 1,
+                       int(std::ceil(0.5f * frame.widestLine)) + 1);
+  in.linesLocation = frame.aovLines ? LinesAttachment(shadeTarget_) : -1;
+  return lines_->Run(*shaders_, *image_, shadeTarget_, in, error);
+}
+
 bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
-  if (!EnsureTarget(resolveTarget_, frame.width, frame.height,
-                    ShadeFormats(*frame.request, frame.Aovs()), false, error))
+  if (!EnsureTarget(resolveTarget_, frame.width, frame.height, ShadeFormats(frame, false), false,
+                    error))
     return false;
   std::vector<std::string> defines;
   if (frame.Aovs()) defines.push_back("HDS_AOVS");
+  if (frame.aovLines) {
+    defines.push_back("HDS_LINES_AOV");
+    defines.push_back("HDS_LINES_LOCATION " + std::to_string(LinesAttachment(resolveTarget_)));
+  }
   const GlProgram* program =
       shaders_->Get("pass_fullscreen.vert.glsl", "pass_resolve.frag.glsl", defines, error);
   if (!program) return false;
@@ -520,8 +566,10 @@ bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
     ImagePass::BindTexture(*program, "uPosition", 2, shadeTarget_.ColorTexture(2));
     ImagePass::BindTexture(*program, "uId", 3, shadeTarget_.ColorTexture(3));
   }
+  if (frame.aovLines)
+    ImagePass::BindTexture(*program, "uLines", 4, shadeTarget_.ColorTexture(LinesAttachment(shadeTarget_)));
   program->SetUniform("uFactor", frame.factor);
-  resolveTarget_.DrawOnly(frame.Written());
+  resolveTarget_.DrawOnly(std::vector<bool>(resolveTarget_.ColorCount(), true));
   image_->Run(*program, resolveTarget_);
   return true;
 }
@@ -562,6 +610,11 @@ bool RenderDelegate::ReadBack(const FramePlan& frame, RenderResult* result, std:
     if (!source.ReadPixels(3, GL_RED, GL_FLOAT, &result->id, error)) return false;
   } else {
     result->id.clear();
+  }
+  if (frame.aovLines) {
+    if (!source.ReadPixels(LinesAttachment(source), GL_RG, GL_FLOAT, &result->lines, error)) return false;
+  } else {
+    result->lines.clear();
   }
   // d_E is per output pixel only without supersampling.
   if (frame.edgeField && frame.factor == 1)
@@ -609,12 +662,13 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
     if (!Relight(index, frame, &error)) return fail("relight pass");
     stats.passes.push_back("relight");
     stats.AddTime("relight", FinishAndMeasure(start));
-  } else if (frame.edgeField) {
+  } else if (frame.GeometryBuffer()) {
     start = Clock::now();
     if (!DrawGeometryBuffer(index, frame, diag, stats, &error)) return fail("g-buffer pass");
     stats.passes.push_back("gbuffer");
     stats.AddTime("gbuffer", FinishAndMeasure(start));
-
+  }
+  if (!relight && frame.edgeField) {
     start = Clock::now();
     // Only the edge materials' pixels read d_E: the field passes run around them.
     const PixelRect needed =
@@ -642,6 +696,13 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
       for (const auto& [path, slot] : frame.materialIds)
         if (!RelightProgram(index.MaterialFor(path), frame, &error)) return fail("relight pass");
     }
+  }
+
+  if (frame.lines) {
+    start = Clock::now();
+    if (!DrawLines(index, frame, &error)) return fail("line pass");
+    stats.passes.push_back("lines");
+    stats.AddTime("lines", FinishAndMeasure(start));
   }
 
   if (frame.transparent) {

@@ -19,6 +19,7 @@
 #include "delegate/gpu_mesh.h"
 #include "delegate/gpu_texture.h"
 #include "delegate/image_pass.h"
+#include "delegate/line_pass.h"
 #include "delegate/render_index.h"
 #include "delegate/render_request.h"
 #include "delegate/render_stats.h"
@@ -84,6 +85,7 @@ class RenderDelegate {
   const GlProgram* RelightProgram(const MaterialPrim& material, const FramePlan& frame,
                                   std::string* error);
   bool Relight(const RenderIndex& index, const FramePlan& frame, std::string* error);
+  bool DrawLines(const RenderIndex& index, const FramePlan& frame, std::string* error);
   bool Resolve(const FramePlan& frame, std::string* error);
   bool ReadBack(const FramePlan& frame, RenderResult* result, std::string* error);
 
@@ -91,6 +93,7 @@ class RenderDelegate {
   std::unique_ptr<ShaderCache> shaders_;
   std::unique_ptr<ImagePass> image_;
   std::unique_ptr<EdgeFieldPass> edgeField_;
+  std::unique_ptr<LinePass> lines_;
   std::map<std::string, std::unique_ptr<GpuTexture>> textures_;  // by role + path
   GlFramebuffer geometryBuffer_;  // RGBA32F view normal + depth, R32F material id, depth
   GlFramebuffer shadeTarget_;     // color (+ normal, position, id AOVs, + surface capture), depth

@@ -68,6 +68,7 @@ struct RenderResult {
   std::vector<float> normal;    // world-space unit normal, 3 per pixel
   std::vector<float> id;        // 1 + index of the drawn prim in RenderResult::primPaths; 0 = none
   std::vector<float> position;  // world-space surface position, 3 per pixel (picking)
+  std::vector<float> lines;     // ink line coverage and type, 2 per pixel
   // d_E in pixels, when the edge field ran without supersampling: exact around the materials that
   // use it (their screen rectangle grown by the field's reach), "nothing in reach" elsewhere.
   std::vector<float> edgeDistance;

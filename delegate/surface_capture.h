@@ -36,12 +36,15 @@ struct SurfaceCaptureKey {
   glm::dvec3 eye = glm::dvec3(0.0);
   bool orthographic = false;
   uint64_t surfaceVersion = 0;
+  // Lines drawn (1: their g-buffer is kept for the relit frames) and the lines AOV (2).
+  int lineTargets = 0;
 
   bool operator==(const SurfaceCaptureKey& o) const {
     return width == o.width && height == o.height && aovTargets == o.aovTargets &&
            precision == o.precision && edgeMethod == o.edgeMethod && edgeSamples == o.edgeSamples &&
            viewProjection == o.viewProjection && viewRotation == o.viewRotation && eye == o.eye &&
-           orthographic == o.orthographic && surfaceVersion == o.surfaceVersion;
+           orthographic == o.orthographic && surfaceVersion == o.surfaceVersion &&
+           lineTargets == o.lineTargets;
   }
 };
 

@@ -43,6 +43,7 @@ using glm::step;
 #define HDS_FN inline
 #include "shading/glsl/hds_edge.glsl"
 #include "shading/glsl/hds_lighting.glsl"
+#include "shading/glsl/hds_lines.glsl"
 #include "shading/glsl/hds_litsphere.glsl"
 #include "shading/glsl/hds_math.glsl"
 #include "shading/glsl/hds_opacity.glsl"

@@ -79,6 +79,7 @@ struct StylizedMaterial {
   StylizedMaterialKind kind = StylizedMaterialKind::None;
   ToonMaterial toon;            // kind == Toon (StylizedToon or a non-stylized surface's look)
   LitSphereMaterial litSphere;  // kind == LitSphere
+  sl::LineStyle lines{};        // ink lines (StylizedToon and StylizedLitSphere); types 0: none
 };
 
 // The surface shader of `network` as a stylized material: StylizedToon, StylizedLitSphere, or a

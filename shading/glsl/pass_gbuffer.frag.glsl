@@ -1,5 +1,6 @@
-// The g-buffer for the edge field: view-space normal and depth, material id. A cutout's cut
-// part is not written (HDS_ALPHA_CUTOUT, pass_opacity.glsl); blended surfaces are not drawn.
+// The g-buffer for the edge field and the ink lines: view-space normal and depth, material id,
+// prim id (a target only when lines are drawn). A cutout's cut part is not written
+// (HDS_ALPHA_CUTOUT, pass_opacity.glsl); blended surfaces are not drawn.
 #include "pass_surface_common.glsl"
 #include "pass_opacity.glsl"
 
@@ -7,6 +8,8 @@ uniform float uMaterialId;
 
 layout(location = 0) out vec4 oGeometry;  // xyz: view-space normal, w: view depth (> 0)
 layout(location = 1) out float oMaterial;
+layout(location = 2) out float oPrim;
+flat in float vPrimId;  // the id AOV's value (pass_mesh.vert.glsl)
 
 void main() {
 #ifdef HDS_ALPHA_CUTOUT
@@ -16,4 +19,5 @@ void main() {
   float viewDepth = -(uView * vec4(vPosition, 1.0f)).z;
   oGeometry = vec4(viewNormal, max(viewDepth, 1.0e-30f));
   oMaterial = uMaterialId;
+  oPrim = vPrimId;
 }

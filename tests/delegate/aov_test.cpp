@@ -40,7 +40,7 @@ TEST(Aov, AnUnknownNameIsAnErrorNamingTheKnownOnes) {
   EXPECT_FALSE(stage->Render(stage->startTime(), request, &f));
   ASSERT_TRUE(stage->diagnostics().HasErrors());
   EXPECT_EQ(stage->diagnostics().Errors().back().message,
-            "unknown AOV 'albedo' (color, depth, normal, id, position)");
+            "unknown AOV 'albedo' (color, depth, normal, id, position, lines)");
   EXPECT_EQ(FindAov("id")->storage, AovStorage::Uint);
   EXPECT_EQ(FindAov("normal")->channels, (std::vector<std::string>{"N.X", "N.Y", "N.Z"}));
 }

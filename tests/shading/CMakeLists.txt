@@ -2,7 +2,7 @@
 hds_add_test(shading_tests
   SOURCES ramp_test.cpp straight_lighting_test.cpp edge_offsets_test.cpp lighting_test.cpp
           litsphere_test.cpp texture_test.cpp toon_material_test.cpp glsl_library_test.cpp
-          reference_shader_test.cpp litsphere_maps_test.cpp opacity_test.cpp
+          reference_shader_test.cpp litsphere_maps_test.cpp opacity_test.cpp lines_test.cpp
   LIBS hds_shading OpenImageIO::OpenImageIO
   LABELS shading)
 

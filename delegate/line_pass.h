@@ -4,7 +4,8 @@
 // the shaded colour, anti-aliased at one sample per pixel. Two fullscreen steps inside the
 // rectangle the line materials can reach: the seeds (each pixel's right and top pixel edge: the
 // line on it, if any, and its owner's width) and the lines (each pixel takes the seed edge that
-// covers it most). Runs only when a drawn material has lines.
+// covers it most). Each step shades only where it can find something (a stencil: see Run).
+// Runs only when a drawn material has lines.
 
 #include <glm/glm.hpp>
 #include <string>
@@ -19,7 +20,8 @@
 namespace hds {
 
 struct LinePassInputs {
-  GLuint geometry = 0, material = 0, prim = 0;  // the g-buffer's attachments
+  GLuint geometry = 0;  // the g-buffer: view normal and depth
+  GLuint ids = 0;       // material id, prim id
   // Each material slot's style; slot i is the g-buffer's material id i (0: no material).
   std::vector<sl::LineStyle> styles;
   glm::mat4 projection = glm::mat4(1.0f);
@@ -27,24 +29,30 @@ struct LinePassInputs {
   bool orthographic = false;
   std::vector<sl::ShadingLight> lights;  // eye-relative
   float widestLine = 0.0f;               // pixels at the target's resolution
+  float creaseCos = -2.0f;  // the largest cos(creaseAngle) of the styles drawing creases
   PixelRect rect;                        // the pixels lines can cover (window coordinates)
   int linesLocation = -1;                // the target's lines AOV attachment, -1: none
+  // A relit frame: the target's background (stencil 0) still holds the last frame's ink.
+  bool relit = false;
 };
 
 class LinePass {
  public:
   // Draws the lines into color attachment 0 of `target` (and the lines AOV: coverage, type),
-  // inside inputs.rect. Background pixels there are rewritten (a relit frame keeps no ink of
-  // the last one). False with `error` when a program fails.
+  // inside inputs.rect. False with `error` when a program fails.
   bool Run(ShaderCache& shaders, const ImagePass& image, const GlFramebuffer& target,
            const LinePassInputs& inputs, std::string* error);
 
  private:
   bool Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error);
+  bool EnsureWork(int width, int height, const std::vector<GLenum>& formats, std::string* error);
+  static void BindGeometry(const GlProgram& program, const LinePassInputs& in);
   void UploadStyles(const std::vector<sl::LineStyle>& styles);
 
-  GlFramebuffer seeds_;        // RGBA32F: right edge (code, width), top edge (code, width)
-  GlFramebuffer colorSource_;  // the shaded colour the lines are drawn over
+  // The steps' target: seeds (RGBA16F: right edge code and width, top edge code and width), the
+  // colour with the ink, the lines AOV; its stencil selects the pixels each step shades.
+  GlFramebuffer work_;
+  GlFramebuffer tiles_;        // R8: a line reaches the tile
   GlFramebuffer styles_;       // RGBA32F kLineStyleTexels × slots (a texture, never drawn)
   PixelRect lastRect_;
 };

@@ -224,9 +224,8 @@ const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRol
 
 bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePlan& frame,
                                         Diagnostics& diag, FrameStats& stats, std::string* error) {
-  // Lines tell prims apart too: the prim ids.
-  std::vector<GLenum> formats = {GL_RGBA32F, GL_R32F};
-  if (frame.lines) formats.push_back(GL_R32F);
+  // Lines tell prims apart too: the material target holds the prim ids beside the material's.
+  const std::vector<GLenum> formats = {GL_RGBA32F, frame.lines ? GLenum(GL_RG32F) : GLenum(GL_R32F)};
   if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight, formats, true,
                     error))
     return false;
@@ -235,8 +234,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePla
   if (!program) return false;
   geometryBuffer_.Bind();
   geometryBuffer_.ClearColor(0, glm::vec4(0.0f));
-  geometryBuffer_.ClearColor(1, glm::vec4(-1.0f));
-  if (frame.lines) geometryBuffer_.ClearColor(2, glm::vec4(0.0f));
+  geometryBuffer_.ClearColor(1, glm::vec4(-1.0f, 0.0f, 0.0f, 0.0f));
   geometryBuffer_.ClearDepth();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -523,16 +521,18 @@ bool RenderDelegate::Relight(const RenderIndex& index, const FramePlan& frame, s
   return ok;
 }
 
-bool RenderDelegate::DrawLines(const RenderIndex& index, const FramePlan& frame,
+bool RenderDelegate::DrawLines(const RenderIndex& index, const FramePlan& frame, bool relit,
                                std::string* error) {
   LinePassInputs in;
   in.geometry = geometryBuffer_.ColorTexture(0);
-  in.material = geometryBuffer_.ColorTexture(1);
-  in.prim = geometryBuffer_.ColorTexture(2);
+  in.ids = geometryBuffer_.ColorTexture(1);
   in.styles.resize(1);  // slot 0: no material
   for (const auto& [path, slot] : frame.materialIds) {
     if (int(slot) >= int(in.styles.size())) in.styles.resize(int(slot) + 1);
-    in.styles[int(slot)] = index.MaterialFor(path).lineStyle();
+    const sl::LineStyle& style = index.MaterialFor(path).lineStyle();
+    in.styles[int(slot)] = style;
+    if (sl::hdsDrawsLine(style, sl::HDS_LINE_CREASE))
+      in.creaseCos = std::max(in.creaseCos, style.creaseCos);
   }
   in.projection = frame.camera.projection;
   in.viewRotation = frame.viewRotation;
@@ -544,6 +544,7 @@ bool RenderDelegate::DrawLines(const RenderIndex& index, const FramePlan& frame,
                 .Grown(int(std::ceil(0.5f * frame.widestLine)) + 1,
                        int(std::ceil(0.5f * frame.widestLine)) + 1);
   in.linesLocation = frame.aovLines ? LinesAttachment(shadeTarget_) : -1;
+  in.relit = relit;
   return lines_->Run(*shaders_, *image_, shadeTarget_, in, error);
 }
 
@@ -700,7 +701,7 @@ bool RenderDelegate::Render(const RenderIndex& index, const RenderRequest& reque
 
   if (frame.lines) {
     start = Clock::now();
-    if (!DrawLines(index, frame, &error)) return fail("line pass");
+    if (!DrawLines(index, frame, relight, &error)) return fail("line pass");
     stats.passes.push_back("lines");
     stats.AddTime("lines", FinishAndMeasure(start));
   }

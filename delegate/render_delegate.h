@@ -85,7 +85,8 @@ class RenderDelegate {
   const GlProgram* RelightProgram(const MaterialPrim& material, const FramePlan& frame,
                                   std::string* error);
   bool Relight(const RenderIndex& index, const FramePlan& frame, std::string* error);
-  bool DrawLines(const RenderIndex& index, const FramePlan& frame, std::string* error);
+  // `relit`: the frame was relit (its background keeps the last frame's ink).
+  bool DrawLines(const RenderIndex& index, const FramePlan& frame, bool relit, std::string* error);
   bool Resolve(const FramePlan& frame, std::string* error);
   bool ReadBack(const FramePlan& frame, RenderResult* result, std::string* error);
 

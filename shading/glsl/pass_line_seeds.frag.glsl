@@ -1,13 +1,13 @@
 // Ink lines, step 1: for each pixel the lines on its right and top pixel edges (hds_lines.glsl),
 // each with the width its owner draws it at. The owner is the nearer surface for outlines and
 // creases; for the depth-continuous types it is a side whose material draws that type, the
-// nearer one first. Widths are in pixels at the render target's resolution.
+// nearer one first. Widths are in pixels at the render target's resolution. Runs only on the
+// candidates of pass_line_candidates.frag.glsl (the stencil).
 #include "hds_lighting.glsl"
 #include "pass_line_style.glsl"
 
 uniform sampler2D uGeometry;  // xyz: view-space normal, w: view depth (0 = background)
-uniform sampler2D uMaterial;  // r: material id (-1 = background)
-uniform sampler2D uPrim;      // r: prim id
+uniform sampler2D uIds;       // r: material id (-1 = background), g: prim id
 uniform mat4 uProjection;
 uniform mat3 uWorldFromView;  // the view's rotation back to eye-relative world space
 uniform int uOrthographic;
@@ -32,8 +32,9 @@ LineSample sampleAt(ivec2 q) {
   vec4 g = texelFetch(uGeometry, q, 0);
   s.depth = g.w;
   s.normal = g.xyz;
-  s.material = texelFetch(uMaterial, q, 0).r;
-  s.prim = texelFetch(uPrim, q, 0).r;
+  vec2 ids = texelFetch(uIds, q, 0).rg;
+  s.material = ids.x;
+  s.prim = ids.y;
   return s;
 }
 

@@ -11,7 +11,14 @@ LineStyle lineStyleOf(float materialId) {
   LineStyle s;
   int column = int(materialId);
   if (materialId < 0.0f || column >= textureSize(uLineStyles, 0).x) {
-    s.types = 0;
+    s.types = 0;  // no lines, and values that draw nothing when used anyway
+    s.width = 0.0f;
+    s.opacity = 0.0f;
+    s.creaseCos = 1.0f;
+    s.color = vec3(0.0f);
+    s.toneColor = false;
+    s.depthCurve.count = 0;
+    s.lightCurve.count = 0;
     return s;
   }
   vec4 t0 = texelFetch(uLineStyles, ivec2(column, 0), 0);

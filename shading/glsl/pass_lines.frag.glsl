@@ -1,18 +1,19 @@
 // Ink lines, step 2: each pixel takes the line edge (pass_line_seeds.frag.glsl) within reach that
 // covers it most (hdsLineCoverage of its distance to the edge's midpoint) and draws that line's
 // colour over the shaded colour: the owner's constant colour, or its colour times the owner's
-// shaded colour (inputs:lines:colorMode = "tone"). HDS_LINES_AOV: writes the lines AOV too
-// (coverage, type) at location HDS_LINES_LOCATION.
+// shaded colour (inputs:lines:colorMode = "tone"). Writes location 1 (the colour with the ink)
+// and, HDS_LINES_AOV, location 2 (the lines AOV: coverage, type). Runs only on the tiles a line
+// reaches (the stencil of pass_line_tiles.frag.glsl).
 #include "pass_line_style.glsl"
 
 uniform sampler2D uSeeds;
-uniform sampler2D uMaterial;     // r: material id of each pixel
-uniform sampler2D uColorSource;  // the shaded colour, copied before this pass
+uniform sampler2D uIds;          // r: material id of each pixel
+uniform sampler2D uColorSource;  // the shaded colour
 uniform int uReach;              // pixels: ceil(half the widest line)
 
-layout(location = 0) out vec4 oColor;
+layout(location = 1) out vec4 oColor;
 #ifdef HDS_LINES_AOV
-layout(location = HDS_LINES_LOCATION) out vec4 oLines;  // r: coverage, g: line type
+layout(location = 2) out vec4 oLines;  // r: coverage, g: line type
 #endif
 
 void main() {
@@ -48,9 +49,10 @@ void main() {
       }
     }
   }
-  if (!(best > 0.0f)) discard;
+  // No discard: llvmpipe tests the stencil before shading only for shaders that cannot discard.
+  // A pixel no line covers keeps its colour (best = 0).
   ivec2 owner = code >= 8 ? edgePixel + edgeStep : edgePixel;
-  LineStyle style = lineStyleOf(texelFetch(uMaterial, owner, 0).r);
+  LineStyle style = lineStyleOf(texelFetch(uIds, owner, 0).r);
   vec3 ink = style.toneColor ? style.color * texelFetch(uColorSource, owner, 0).rgb : style.color;
   oColor = mix(texelFetch(uColorSource, p, 0), vec4(ink, 1.0f), best * style.opacity);
 #ifdef HDS_LINES_AOV

@@ -378,6 +378,19 @@ def build_geometry():
     return geom
 
 
+def ink(outline=True, object_lines=False, intersection=False, material=False, width=5.0):
+    """Ink lines (docs/lines.md): a darker shade of the tone they lie on, heavier in shadow."""
+    lines = [("bool", "inputs:lines:outline", outline),
+             ("bool", "inputs:lines:object", object_lines),
+             ("bool", "inputs:lines:intersection", intersection),
+             ("bool", "inputs:lines:material", material),
+             ("float", "inputs:lines:width", width),
+             ("token", "inputs:lines:colorMode", Token("tone")),
+             ("color3f", "inputs:lines:color", (0.18, 0.18, 0.22)),
+             ("float2[]", "inputs:lines:widthByLight", [(-1.0, 1.4), (1.0, 0.7)])]
+    return [(t, n, v) for t, n, v in lines if v is not False]
+
+
 def build_looks():
     looks = Prim("Scope", "Looks")
     materials = [
@@ -385,16 +398,20 @@ def build_looks():
             "Skin",
             [(0.16, 0.27, 0.34), (0.33, 0.56, 0.52), (0.62, 0.84, 0.64)], [-1.0, 0.12, 0.62],
             [(0.0, 0.0, 0.0), (0.30, 0.32, 0.26)], [-1.0, 0.93],
-            doc="Teal skin: shadow, mid and light tones, a small soft-gold blinn highlight."),
+            extra=ink(object_lines=True, intersection=True),
+            doc="Teal skin: shadow, mid and light tones, a small soft-gold blinn highlight; "
+                "outlined, with lines where ears, horns and eyes meet the head."),
         toon_material(
             "Horn",
             [(0.32, 0.22, 0.17), (0.70, 0.57, 0.40), (0.96, 0.89, 0.72)], [-1.0, 0.0, 0.5],
             [(0.0, 0.0, 0.0), (0.35, 0.33, 0.30)], [-1.0, 0.9],
+            extra=ink(intersection=True),
             doc="Ivory horn."),
         toon_material(
             "EyeWhite",
             [(0.60, 0.60, 0.70), (0.97, 0.96, 0.90)], [-1.0, -0.2],
-            [(0.0, 0.0, 0.0), (0.5, 0.5, 0.5)], [-1.0, 0.97]),
+            [(0.0, 0.0, 0.0), (0.5, 0.5, 0.5)], [-1.0, 0.97],
+            extra=ink(width=3.0)),
         toon_material(
             "Pupil",
             [(0.03, 0.03, 0.06), (0.12, 0.08, 0.16)], [-1.0, 0.2],

@@ -42,6 +42,12 @@ STYLES = [
             ("float", "inputs:stroke:strength", 0.8),
             ("float2", "inputs:stroke:tiling", (6.0, 6.0)),
             ("token", "inputs:stroke:primvar", Token("st")),
+            # Ink (docs/lines.md): black outlines and lines where parts meet, pen-like.
+            ("bool", "inputs:lines:outline", True),
+            ("bool", "inputs:lines:object", True),
+            ("bool", "inputs:lines:intersection", True),
+            ("float", "inputs:lines:width", 3.0),
+            ("float2[]", "inputs:lines:widthByDepth", [(8.0, 1.0), (16.0, 0.6)]),
         ],
     },
     {
@@ -60,6 +66,10 @@ STYLES = [
             ("float2", "inputs:highlight:scale", (1.4, 0.7)),
             ("float", "inputs:rim:strength", 0.6),
             ("float", "inputs:rim:size", 35.0),
+            ("bool", "inputs:lines:outline", True),
+            ("float", "inputs:lines:width", 4.0),
+            ("token", "inputs:lines:colorMode", Token("tone")),
+            ("color3f", "inputs:lines:color", (0.3, 0.25, 0.3)),
         ],
     },
     {

@@ -42,9 +42,13 @@ std::unique_ptr<StageRender> Open(const std::string& stage) {
 }
 
 using Passes = std::vector<std::string>;
+// The demo's passes: it draws ink lines (docs/lines.md), again on relit frames.
+const Passes kDrawn = {"gbuffer", "shade", "lines"};
+const Passes kRelit = {"relight", "lines"};
 
 TEST(Relight, LightOnlyFramesAreRelitAndMatchDrawnFrames) {
-  // The demo creature held still while the key light sweeps: only lights vary over time.
+  // The demo creature held still while the key light sweeps: only lights vary over time. Its
+  // ink lines are drawn again on relit frames (their widths follow the light).
   const std::vector<double> frames = {1, 9, 17, 25};
   std::vector<RenderedFrame> relit(frames.size()), drawn(frames.size());
   auto a = Open("demo_lighting.usda");
@@ -54,14 +58,14 @@ TEST(Relight, LightOnlyFramesAreRelitAndMatchDrawnFrames) {
   for (size_t i = 0; i < frames.size(); ++i)
     ASSERT_TRUE(b->Render(frames[i], Request(false), &drawn[i]));
 
-  EXPECT_EQ(relit[0].stats.passes, Passes{"shade"});
+  EXPECT_EQ(relit[0].stats.passes, kDrawn);
   for (size_t i = 0; i < frames.size(); ++i) {
     SCOPED_TRACE(frames[i]);
     if (i > 0) {
-      EXPECT_EQ(relit[i].stats.passes, Passes{"relight"});
+      EXPECT_EQ(relit[i].stats.passes, kRelit);
       EXPECT_EQ(relit[i].stats.compiledPrograms, 0);  // compiled with the capture
     }
-    EXPECT_EQ(drawn[i].stats.passes, Passes{"shade"});
+    EXPECT_EQ(drawn[i].stats.passes, kDrawn);
     EXPECT_GT(Covered(relit[i].result), 192 * 108 / 10);
     EXPECT_LE(MaxDifference(relit[i].result.color, drawn[i].result.color), 1e-6f);
   }
@@ -110,33 +114,33 @@ TEST(Relight, AnyChangeButLightsDrawsAgain) {
   RenderedFrame f;
   ASSERT_TRUE(a->Render(1, Request(true), &f));
   ASSERT_TRUE(a->Render(2, Request(true), &f));
-  EXPECT_EQ(f.stats.passes, Passes{"relight"});
+  EXPECT_EQ(f.stats.passes, kRelit);
   // A mesh changed (as an edit of its points would mark it): drawn, and kept again.
   a->index().changeTracker().MarkDirty("/Demo/Creature/Geom/Head", MeshDirty::Points);
   ASSERT_TRUE(a->Render(3, Request(true), &f));
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  EXPECT_EQ(f.stats.passes, kDrawn);
   ASSERT_TRUE(a->Render(4, Request(true), &f));
-  EXPECT_EQ(f.stats.passes, Passes{"relight"});
+  EXPECT_EQ(f.stats.passes, kRelit);
   // Another resolution, another camera framing, or the bare Lambert baseline: drawn.
   ASSERT_TRUE(a->Render(5, Request(true, glm::ivec2(96, 54)), &f));
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  EXPECT_EQ(f.stats.passes, kDrawn);
   RenderRequest lambert = Request(true, glm::ivec2(96, 54));
   lambert.bareLambert = true;
   ASSERT_TRUE(a->Render(6, lambert, &f));
   EXPECT_EQ(f.stats.passes, Passes{"lambert"});
   ASSERT_TRUE(a->Render(7, Request(true, glm::ivec2(96, 54)), &f));
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});  // the Lambert frame replaced the capture
+  EXPECT_EQ(f.stats.passes, kDrawn);  // the Lambert frame replaced the capture
   // Another set of AOVs: drawn (only the requested AOV targets were drawn and kept).
   RenderRequest depth = Request(true, glm::ivec2(96, 54));
   depth.SetAov("depth");
   ASSERT_TRUE(a->Render(8, depth, &f));
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  EXPECT_EQ(f.stats.passes, kDrawn);
   ASSERT_TRUE(a->Render(9, depth, &f));
-  EXPECT_EQ(f.stats.passes, Passes{"relight"});
+  EXPECT_EQ(f.stats.passes, kRelit);
   RenderRequest id = Request(true, glm::ivec2(96, 54));
   id.SetAov("id");
   ASSERT_TRUE(a->Render(10, id, &f));
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  EXPECT_EQ(f.stats.passes, kDrawn);
 }
 
 TEST(Relight, StagesWhoseMeshesMoveKeepNoCapture) {
@@ -147,7 +151,7 @@ TEST(Relight, StagesWhoseMeshesMoveKeepNoCapture) {
   RenderedFrame f;
   ASSERT_TRUE(a->Render(1, request, &f));
   ASSERT_TRUE(a->Render(1, request, &f));  // same time, nothing dirty: still drawn
-  EXPECT_EQ(f.stats.passes, Passes{"shade"});
+  EXPECT_EQ(f.stats.passes, kDrawn);
 }
 
 }  // namespace

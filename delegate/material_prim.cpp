@@ -68,7 +68,8 @@ bool MaterialPrim::usesEdgeField() const {
 bool MaterialPrim::usesToneEffects() const {
   if (IsLitSphere()) return false;
   const ToonMaterial& t = material_.toon;
-  for (const std::vector<float>* v : {&t.edgeWidth, &t.edgeSpecularWidth, &t.detailStrength})
+  for (const std::vector<float>* v :
+       {&t.edgeWidth, &t.edgeSpecularWidth, &t.detailStrength, &t.detailSpecularStrength})
     for (float x : *v)
       if (x != 0.0f) return true;
   return false;

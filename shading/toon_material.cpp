@@ -154,6 +154,8 @@ ToonMaterial ReadToonMaterial(const ShaderNode& node, Diagnostics& diag) {
   m.edgeThickness = Float(node, "edge:thickness", m.edgeThickness);
   m.detailStrength = FloatArray(node, "detail:strength", {});
   m.detailFrequency = FloatArray(node, "detail:frequency", {});
+  m.detailSpecularStrength = FloatArray(node, "detail:specularStrength", {});
+  m.detailSpecularFrequency = FloatArray(node, "detail:specularFrequency", {});
   m.detailPrimvar = Token(node, "detail:primvar", m.detailPrimvar);
   m.opacity.constant = ReadUnitInput(node, "opacity", 1.0f, diag);
   m.opacity.threshold = ReadUnitInput(node, "opacityThreshold", 0.0f, diag);
@@ -243,8 +245,8 @@ sl::ToonParams ToShaderParams(const ToonMaterial& m) {
   p.diffuseStPlacement = glm::vec4(m.diffuseStScale, m.diffuseStOffset);
   p.diffuseEffects =
       ToShaderEffects(m.edgeWidth, m.edgeHeight, m.detailStrength, m.detailFrequency);
-  p.specularEffects =
-      ToShaderEffects(m.edgeSpecularWidth, m.edgeSpecularHeight, {}, {});  // detail: diffuse only
+  p.specularEffects = ToShaderEffects(m.edgeSpecularWidth, m.edgeSpecularHeight,
+                                      m.detailSpecularStrength, m.detailSpecularFrequency);
   return p;
 }
 

@@ -42,7 +42,9 @@ struct ToonMaterial {
   std::vector<float> edgeWidth, edgeHeight;                  // β^w, β^h of the diffuse ramp
   std::vector<float> edgeSpecularWidth, edgeSpecularHeight;  // the same for the highlight ramp
   float edgeThickness = 4.0f;                          // edge field width in pixels at 1080 lines
-  std::vector<float> detailStrength, detailFrequency;  // γ^s, γ^f
+  std::vector<float> detailStrength, detailFrequency;  // γ^s, γ^f of the diffuse ramp
+  // γ^s, γ^f of the highlight ramp (§5.6 waves both ramps' boundaries).
+  std::vector<float> detailSpecularStrength, detailSpecularFrequency;
   std::string detailPrimvar = "st";
   bool fromPreviewSurface = false;  // a non-stylized surface's look (shading/surface_look.h)
   bool useDisplayColor = false;     // the prim's displayColor multiplies the diffuse tones

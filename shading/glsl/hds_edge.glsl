@@ -62,7 +62,8 @@ HDS_FN float hdsDetailOffset(float D, float strength, float frequency) {
   return strength * sin(frequency * D);
 }
 
-// Per-tone edge and detail parameters (arrays aligned with a ramp's tones).
+// Per-tone edge and detail parameters (arrays aligned with a ramp's tones): one set for the diffuse
+// ramp, one for the highlight ramp (§5.6 offsets both ramps' thresholds by Eq. 5.11 and 5.12).
 struct ToneEffects {
   float edgeWidth[HDS_MAX_TONES];       // β^w_i
   float edgeHeight[HDS_MAX_TONES];      // β^h_i

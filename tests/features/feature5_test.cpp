@@ -889,5 +889,79 @@ TEST(DetailLighting, BoundaryOscillatesWithTheRequestedFrequencyInV) {
   CheckDetail(7.0);
 }
 
+// The highlight ramp's detail inputs (§5.6 waves both ramps): light and view along +Z, so
+// H·N = N_z and the highlight's tone starts where N_z = δ_1 + o(v) (Eq. 5.12 on the threshold).
+constexpr double kHighlightThreshold = 0.5, kSpecularDetailStrength = 0.15;
+const glm::vec3 kHighlightTone(0.8f, 0.7f, 0.5f);
+
+std::string SpecularDetailStage(double periods) {
+  const int slices = 64, stacks = 64;
+  std::ostringstream st;
+  for (int j = 0; j <= stacks; ++j)
+    for (int i = 0; i <= slices; ++i)
+      st << (i || j ? ", " : "") << "(" << double(i) / slices << ", " << 1.0 - double(j) / stacks
+         << ")";
+  std::ostringstream s;
+  s.precision(9);
+  s << Header() << "def Xform \"World\" {\n"
+    << UvSphereMesh("Ball", slices, stacks, 1.0,
+                    "  texCoord2f[] primvars:st = [" + st.str() +
+                        "] (interpolation = \"vertex\")\n"
+                        "  rel material:binding = </World/Looks/Toon>\n")
+    << OrthoCamera(kSphereView) << "def DistantLight \"Key\" {\n  float inputs:intensity = 1\n}\n"
+    << "def Scope \"Looks\" {\ndef Material \"Toon\" {\n"
+    << "  token outputs:surface.connect = </World/Looks/Toon/Shader.outputs:surface>\n"
+    << "  def Shader \"Shader\" {\n    uniform token info:id = \"StylizedToon\"\n"
+    << "    color3f[] inputs:diffuseRamp:colors = [(0.1, 0.1, 0.2)]\n"
+    << "    float[] inputs:diffuseRamp:positions = [-1]\n"
+    << "    token inputs:specularModel = \"blinn\"\n"
+    << "    color3f[] inputs:specularRamp:colors = [(0, 0, 0), (" << kHighlightTone.r << ", "
+    << kHighlightTone.g << ", " << kHighlightTone.b << ")]\n"
+    << "    float[] inputs:specularRamp:positions = [-1, " << kHighlightThreshold << "]\n"
+    << "    float[] inputs:detail:specularStrength = [0, " << kSpecularDetailStrength << "]\n"
+    << "    float[] inputs:detail:specularFrequency = [0, " << 2 * M_PI * periods << "]\n"
+    << "    token outputs:surface\n  }\n}\n}\n}\n";
+  return s.str();
+}
+
+TEST(DetailLighting, SpecularDetailWavesTheHighlightBoundaryAsEq512Says) {
+  const double periods = 3.0;
+  Diagnostics diag;
+  auto stage = Open(SpecularDetailStage(periods), diag);
+  ASSERT_TRUE(stage);
+  RenderRequest request;
+  request.resolution = glm::ivec2(kSphereRes);
+  RenderedFrame f;
+  ASSERT_TRUE(stage->Render(1, request, &f));
+  const glm::vec3 highlighted = glm::vec3(0.1f, 0.1f, 0.2f) + kHighlightTone;
+  const double pixel = kSphereView / kSphereRes;
+  std::vector<double> measured, expected;
+  double worst = 0, worstPlain = 0;
+  for (int row = 0; row < kSphereRes; ++row) {
+    const double y = kSphereView / 2 - (row + 0.5) * pixel;
+    if (std::abs(y) > 0.6) continue;
+    const double v = 1.0 - std::acos(y) / M_PI;
+    const double threshold =
+        kHighlightThreshold + kSpecularDetailStrength * std::sin(2 * M_PI * periods * v);
+    const double want = -std::sqrt(1.0 - y * y - threshold * threshold);  // left edge, N_z = t
+    const double plain =
+        -std::sqrt(1.0 - y * y - kHighlightThreshold * kHighlightThreshold);  // no detail
+    int first = -1;
+    for (int col = 0; col < kSphereRes && first < 0; ++col)
+      if (IsTone(Pixel(f.result, col, row), highlighted, 1e-5f)) first = col;
+    ASSERT_GE(first, 0) << "row " << row;
+    const double boundary = -kSphereView / 2 + first * pixel;
+    measured.push_back(boundary - plain);
+    expected.push_back(want - plain);
+    worst = std::max(worst, std::abs(boundary - want) / pixel);
+    worstPlain = std::max(worstPlain, std::abs(boundary - plain) / pixel);
+  }
+  EXPECT_LT(worst, 3.0) << "pixels off the Eq. 5.12 highlight boundary";
+  EXPECT_GT(worstPlain, 6.0) << "pixels the detail moves the highlight's edge";
+  const int want = Alternations(expected, 2 * pixel);
+  EXPECT_EQ(Alternations(measured, 2 * pixel), want);
+  EXPECT_GE(want, 2);
+}
+
 }  // namespace
 }  // namespace hds::test

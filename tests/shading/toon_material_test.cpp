@@ -28,6 +28,8 @@ TEST(ToonMaterial, ReadsRampsAndEffectsByInputName) {
   n.inputs["edge:height"] = Floats({0, 0.5});
   n.inputs["detail:strength"] = Floats({0, 0.1, 0.2});
   n.inputs["detail:frequency"] = Floats({0, 30, 40});
+  n.inputs["detail:specularStrength"] = Floats({0, 0.15});
+  n.inputs["detail:specularFrequency"] = Floats({0, 25});
   n.resolvedAssets["diffuseTexture"] = "/abs/wood.png";
   Diagnostics diag;
   ToonMaterial m = ReadToonMaterial(n, diag);
@@ -47,6 +49,10 @@ TEST(ToonMaterial, ReadsRampsAndEffectsByInputName) {
   EXPECT_FLOAT_EQ(p.diffuseEffects.edgeWidth[1], 0.3f);
   EXPECT_EQ(p.diffuseEffects.edgeWidth[2], 0.0f);  // missing entries are 0
   EXPECT_FLOAT_EQ(p.diffuseEffects.detailFrequency[2], 40.0f);
+  // The highlight ramp's own detail inputs reach its tones (§5.6 on both ramps).
+  EXPECT_FLOAT_EQ(p.specularEffects.detailStrength[1], 0.15f);
+  EXPECT_FLOAT_EQ(p.specularEffects.detailFrequency[1], 25.0f);
+  EXPECT_EQ(p.specularEffects.detailStrength[0], 0.0f);
   EXPECT_EQ(p.diffuseColor, glm::vec3(1, 0.5f, 0.25f));
 }
 

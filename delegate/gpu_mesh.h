@@ -23,7 +23,7 @@ struct GpuInstance {
   glm::vec4 id;            // x: the id AOV value
 };
 static_assert(sizeof(GpuInstance) == 144, "GpuInstance is tightly packed");
-// After DrawAttribute's: model 7-10, normal 11-13, id 14.
+// After DrawAttribute's: model 8-11, normal 12-14, id 15.
 constexpr int kInstanceAttribute = int(DrawAttribute::Count);
 
 class GpuMesh {

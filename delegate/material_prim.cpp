@@ -75,6 +75,17 @@ bool MaterialPrim::usesToneEffects() const {
   return false;
 }
 
+const std::string& MaterialPrim::detailPrimvar() const {
+  static const std::string st = "st";
+  if (IsLitSphere())
+    return material_.litSphere.strokeFile.empty() ? st : material_.litSphere.strokePrimvar;
+  const ToonMaterial& t = material_.toon;
+  for (const std::vector<float>* v : {&t.detailStrength, &t.detailSpecularStrength})
+    for (float x : *v)
+      if (x != 0.0f) return t.detailPrimvar;
+  return st;
+}
+
 float MaterialPrim::EdgeWidthPixels(float imageHeight) const {
   const float thickness =
       IsLitSphere() ? material_.litSphere.edgeThickness : material_.toon.edgeThickness;
@@ -87,6 +98,8 @@ std::vector<std::string> MaterialPrim::VariantDefines(
   for (std::string& d :
        IsLitSphere() ? LitSphereVariantDefines(litSphereParams_) : ToonVariantDefines(toonParams_))
     defines.push_back(std::move(d));
+  // The mesh then carries that primvar as DrawAttribute::DetailSt (RenderIndex::Sync).
+  if (detailPrimvar() != "st") defines.push_back("HDS_DETAIL_ST");
   return defines;
 }
 

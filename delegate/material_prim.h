@@ -35,6 +35,9 @@ class MaterialPrim {
   const SurfaceOpacity& opacity() const;
   // Per-tone edge or detail threshold offsets (Eq. 5.8) are authored.
   bool usesToneEffects() const;
+  // The primvar whose UV set detail lighting (inputs:detail:primvar) or the strokes
+  // (inputs:stroke:primvar) read; "st" also when the material reads neither.
+  const std::string& detailPrimvar() const;
   // The edge field width in pixels for an image `imageHeight` lines high.
   float EdgeWidthPixels(float imageHeight) const;
 

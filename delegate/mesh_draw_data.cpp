@@ -9,6 +9,7 @@ int AttributeWidth(DrawAttribute a) {
     case DrawAttribute::DisplayColor:
       return 3;
     case DrawAttribute::St:
+    case DrawAttribute::DetailSt:
       return 2;
     case DrawAttribute::DiffuseOffset:
     case DrawAttribute::SpecularOffset:
@@ -36,6 +37,8 @@ const char* AttributeName(DrawAttribute a) {
       return "displayColor";
     case DrawAttribute::DisplayOpacity:
       return "displayOpacity";
+    case DrawAttribute::DetailSt:
+      return "";  // named by the material: MeshPrim::SetDetailPrimvar
     case DrawAttribute::Count:
       break;
   }

@@ -18,6 +18,9 @@ enum class DrawAttribute {
   SpecularOffset,
   DisplayColor,
   DisplayOpacity,
+  // The UV set the material names for detail lighting (toon inputs:detail:primvar) or strokes
+  // (lit sphere inputs:stroke:primvar) when that is not st; empty otherwise.
+  DetailSt,
   Count
 };
 int AttributeWidth(DrawAttribute a);
@@ -35,7 +38,7 @@ struct MeshDrawData {
   std::vector<float> attributes[int(DrawAttribute::Count)];
   glm::vec4 constant[int(DrawAttribute::Count)] = {
       glm::vec4(0), glm::vec4(0, 0, 1, 0), glm::vec4(0), glm::vec4(0),
-      glm::vec4(0), glm::vec4(1),          glm::vec4(1)};
+      glm::vec4(0), glm::vec4(1),          glm::vec4(1), glm::vec4(0)};
   std::vector<uint32_t> indices;  // triangles, sorted by material range
   std::vector<MaterialRange> ranges;
   int drawVertexCount = 0;

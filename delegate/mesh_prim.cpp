@@ -188,9 +188,10 @@ bool MeshPrim::SyncTopology(SceneDelegate& delegate, int level, int limitTessell
   std::vector<std::vector<int>> channelIndices;
   std::optional<Primvar> normals = delegate.GetNormals(path_);
   authoredNormals_ = topology.scheme == SubdivisionScheme::None && normals.has_value();
-  for (DrawAttribute a : kPrimvarAttributes) {
-    std::optional<Primvar> pv = delegate.GetPrimvar(path_, AttributeName(a));
-    if (pv && NeedsChannel(pv->interpolation)) {
+  for (const auto& [name, a] : DrawnPrimvars()) {
+    std::optional<Primvar> pv = delegate.GetPrimvar(path_, name);
+    if (pv && NeedsChannel(pv->interpolation) &&
+        std::find(channels.begin(), channels.end(), pv->name) == channels.end()) {
       channels.push_back(pv->name);
       channelIndices.push_back(ChannelIndices(*pv, topology));
     }
@@ -372,9 +373,20 @@ std::optional<Primvar> MeshPrim::BlendOffsetPoses(SceneDelegate& delegate,
   return result;
 }
 
+std::vector<std::pair<std::string, DrawAttribute>> MeshPrim::DrawnPrimvars() const {
+  std::vector<std::pair<std::string, DrawAttribute>> out;
+  for (DrawAttribute a : kPrimvarAttributes) out.emplace_back(AttributeName(a), a);
+  if (detailPrimvar_ != "st") out.emplace_back(detailPrimvar_, DrawAttribute::DetailSt);
+  return out;
+}
+
 void MeshPrim::SyncPrimvars(SceneDelegate& delegate) {
-  for (DrawAttribute a : kPrimvarAttributes) {
-    std::optional<Primvar> pv = delegate.GetPrimvar(path_, AttributeName(a));
+  if (detailPrimvar_ == "st" && !draw_.attributes[int(DrawAttribute::DetailSt)].empty()) {
+    draw_.attributes[int(DrawAttribute::DetailSt)].clear();
+    changed_ |= 1u << int(DrawAttribute::DetailSt);
+  }
+  for (const auto& [name, a] : DrawnPrimvars()) {
+    std::optional<Primvar> pv = delegate.GetPrimvar(path_, name);
     if (a == DrawAttribute::DiffuseOffset)
       if (std::optional<Primvar> blended = BlendOffsetPoses(delegate, pv)) pv = blended;
     if (pv) {

@@ -57,6 +57,11 @@ class MeshPrim {
   // Object-space bounds of the refined points.
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
+  // The primvar drawn as DrawAttribute::DetailSt ("st": none, the shaders read st itself). A
+  // change takes effect at the next Sync with MeshDirty::Topology (a face-varying primvar needs
+  // a refiner channel).
+  const std::string& detailPrimvar() const { return detailPrimvar_; }
+  void SetDetailPrimvar(const std::string& name) { detailPrimvar_ = name; }
   // A displayOpacity below 1 is authored: a material reading it draws this mesh transparent.
   bool HasTranslucentDisplayOpacity() const { return translucentDisplayOpacity_; }
 
@@ -67,6 +72,8 @@ class MeshPrim {
   void SyncPoints(SceneDelegate& delegate);
   void SyncPrimvars(SceneDelegate& delegate);
   void SyncMaterials(SceneDelegate& delegate);
+  // The primvars of kPrimvarAttributes, then detailPrimvar_'s (DetailSt) when it is not st.
+  std::vector<std::pair<std::string, DrawAttribute>> DrawnPrimvars() const;
   std::optional<Primvar> BlendOffsetPoses(SceneDelegate& delegate,
                                           const std::optional<Primvar>& authored);
   // One primvar into draw attribute `a`, through the refiner path its interpolation needs.
@@ -90,6 +97,7 @@ class MeshPrim {
   // Primvars refined through face-varying channels (faceVarying and uniform ones), in
   // channel order; fixed when the topology is built.
   std::vector<std::string> channelPrimvars_;
+  std::string detailPrimvar_ = "st";
   bool authoredNormals_ = false;  // scheme none with normals: drawn as authored
   bool translucentDisplayOpacity_ = false;
   MeshDrawData draw_;

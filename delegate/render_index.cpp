@@ -98,6 +98,16 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
     const bool wasValid = mesh->IsValid();
     // A changed level is a topology change, whatever the tracker says.
     mesh->Sync(delegate_, level, &bits, stats, limitTessellation_);
+    // The UV set its materials read for detail lighting or strokes: a material edit can change
+    // it without the mesh being dirty. The first material's wins on a mesh whose materials name
+    // different ones.
+    const std::string detail = DetailPrimvarOf(*mesh);
+    if (mesh->IsValid() && detail != mesh->detailPrimvar()) {
+      mesh->SetDetailPrimvar(detail);
+      DirtyBits again = MeshDirty::Topology;  // a face-varying primvar needs its refiner channel
+      mesh->Sync(delegate_, level, &again, stats, limitTessellation_);
+      surfaceVersion_ = NewSurfaceVersion();
+    }
     // A mesh that stays undrawable changes no surface (its pending bits do not either).
     if (tracker_.GetDirty(path) && (wasValid || mesh->IsValid()))
       surfaceVersion_ = NewSurfaceVersion();
@@ -107,6 +117,14 @@ void RenderIndex::Sync(int levelOverride, FrameStats& stats) {
   stats.AddTime(
       "sync",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+}
+
+std::string RenderIndex::DetailPrimvarOf(const MeshPrim& mesh) const {
+  for (const MaterialRange& range : mesh.drawData().ranges) {
+    const std::string& name = MaterialFor(range.materialPath).detailPrimvar();
+    if (name != "st") return name;
+  }
+  return "st";
 }
 
 void RenderIndex::SetLimitTessellation(int rate) {

@@ -63,6 +63,8 @@ class RenderIndex {
   std::string DescribePrim(const std::string& path, SourceLocation* where) const;
 
  private:
+  // The primvar the mesh's materials read as their detail / stroke UV set ("st": st itself).
+  std::string DetailPrimvarOf(const MeshPrim& mesh) const;
   SceneDelegate& delegate_;
   ChangeTracker tracker_;
   std::map<std::string, std::unique_ptr<MeshPrim>> meshes_;

@@ -52,7 +52,7 @@ void main() {
 
   float strokeGray = 0.5f;
 #ifdef HDS_STROKES
-  strokeGray = texture(uStrokeMap, vSt * uStrokeTiling).r;
+  strokeGray = texture(uStrokeMap, detailSt() * uStrokeTiling).r;
 #endif
   float E = 0.0f;
 #ifdef HDS_EDGE_FIELD

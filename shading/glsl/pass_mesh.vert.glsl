@@ -7,15 +7,16 @@ layout(location = 3) in float aDiffuseOffset;
 layout(location = 4) in float aSpecularOffset;
 layout(location = 5) in vec3 aDisplayColor;
 layout(location = 6) in float aDisplayOpacity;
+layout(location = 7) in vec2 aDetailSt;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;  // inverse transpose of uModel's upper 3×3
 uniform float uPrimId;       // AOV id: 1 + the prim's index in RenderResult::primPaths
 // Instanced draws (delegate/gpu_mesh.h GpuInstance, divisor 1) read model, normal matrix and
 // id per instance instead of the three uniforms above.
-layout(location = 7) in mat4 aInstanceModel;
-layout(location = 11) in mat3 aInstanceNormalMatrix;
-layout(location = 14) in float aInstanceId;
+layout(location = 8) in mat4 aInstanceModel;
+layout(location = 12) in mat3 aInstanceNormalMatrix;
+layout(location = 15) in float aInstanceId;
 uniform int uInstanced;
 uniform mat4 uViewProjection;
 uniform mat4 uView;  // eye-relative world space to camera space
@@ -31,6 +32,9 @@ out float vDiffuseOffset;
 out float vSpecularOffset;
 out vec3 vDisplayColor;
 out float vDisplayOpacity;
+#ifdef HDS_DETAIL_ST
+out vec2 vDetailSt;  // the material's detail / stroke UV set (a primvar other than st)
+#endif
 flat out float vPrimId;
 
 void main() {
@@ -50,6 +54,9 @@ void main() {
   vSpecularOffset = aSpecularOffset;
   vDisplayColor = aDisplayColor;
   vDisplayOpacity = aDisplayOpacity;
+#ifdef HDS_DETAIL_ST
+  vDetailSt = aDetailSt;
+#endif
   gl_Position = uViewProjection * world;
   const vec4 cameraSpace = uView * world;
   for (int i = 0; i < 8; ++i) gl_ClipDistance[i] = dot(uClipPlanes[i], cameraSpace);

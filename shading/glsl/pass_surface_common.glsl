@@ -12,6 +12,18 @@ in float vDiffuseOffset;
 in float vSpecularOffset;
 in vec3 vDisplayColor;
 in float vDisplayOpacity;
+#ifdef HDS_DETAIL_ST
+in vec2 vDetailSt;
+#endif
+
+// The UV set detail lighting (D = its v) and strokes read: the material's primvar, st by default.
+vec2 detailSt() {
+#ifdef HDS_DETAIL_ST
+  return vDetailSt;
+#else
+  return vSt;
+#endif
+}
 
 vec3 surfaceViewVector() { return surfaceViewVectorAt(vPosition); }
 

@@ -52,7 +52,7 @@ void main() {
 #endif
   s.D = 0.0f;
 #if defined(HDS_TONE_EFFECTS) || defined(HDS_DIFFUSE_TEXTURE)
-  s.D = vSt.y;  // st is interpolated only where it is read: fewer varyings per triangle
+  s.D = detailSt().y;  // interpolated only where it is read: fewer varyings per triangle
 #endif
   vec3 tint = vec3(1.0f);
 #ifdef HDS_DISPLAY_COLOR

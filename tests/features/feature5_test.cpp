@@ -809,25 +809,52 @@ TEST(EdgeFieldSweeps, MatchThePlainPassesAtEveryPixelAndRadius) {
 constexpr int kSphereRes = 256;
 constexpr double kSphereView = 2.4, kDetailStrength = 0.25;
 
-std::string DetailStage(double periods) {
-  // st per vertex: v = 1 - θ/π (0 at the south pole, 1 at the north), as in detail_band.usda.
-  const int slices = 64, stacks = 64;
+// The lat/long UV set of the sphere below, per vertex: v = 1 - θ/π (0 at the south pole, 1 at
+// the north), as in detail_band.usda; `swapped` gives (v, u) instead, a layout whose v runs
+// around the sphere.
+std::string LatLongSt(int slices, int stacks, bool swapped = false) {
   std::ostringstream st;
   for (int j = 0; j <= stacks; ++j)
-    for (int i = 0; i <= slices; ++i)
-      st << (i || j ? ", " : "") << "(" << double(i) / slices << ", " << 1.0 - double(j) / stacks
-         << ")";
+    for (int i = 0; i <= slices; ++i) {
+      const double u = double(i) / slices, v = 1.0 - double(j) / stacks;
+      st << (i || j ? ", " : "") << "(" << (swapped ? v : u) << ", " << (swapped ? u : v) << ")";
+    }
+  return st.str();
+}
+
+// Face-vertex indices of UvSphereMesh's quads (to author a UV set as indexed faceVarying).
+std::string UvSphereFaceVertexIndices(int slices, int stacks) {
+  std::ostringstream s;
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const int a = j * (slices + 1) + i, b = (j + 1) * (slices + 1) + i;
+      s << (i || j ? ", " : "") << a << ", " << a + 1 << ", " << b + 1 << ", " << b;
+    }
+  return s.str();
+}
+
+// With `uvSet` other than st, st gets the swapped layout and `uvSet` the lat/long one (vertex or
+// indexed faceVarying), and the material reads detail from `uvSet`.
+std::string DetailStage(double periods, const std::string& uvSet = "st", bool faceVarying = false) {
+  const int slices = 64, stacks = 64;
+  std::string uvs = "  texCoord2f[] primvars:st = [" + LatLongSt(slices, stacks, uvSet != "st") +
+                    "] (interpolation = \"vertex\")\n";
+  if (uvSet != "st") {
+    uvs += "  texCoord2f[] primvars:" + uvSet + " = [" + LatLongSt(slices, stacks) + "] (" +
+           "interpolation = \"" + (faceVarying ? "faceVarying" : "vertex") + "\")\n";
+    if (faceVarying)
+      uvs += "  int[] primvars:" + uvSet + ":indices = [" +
+             UvSphereFaceVertexIndices(slices, stacks) + "]\n";
+  }
   std::ostringstream extra;
   extra.precision(9);
   extra << "    float[] inputs:detail:strength = [0, " << kDetailStrength << "]\n"
         << "    float[] inputs:detail:frequency = [0, " << 2 * M_PI * periods << "]\n"
-        << "    token inputs:detail:primvar = \"st\"\n";
+        << "    token inputs:detail:primvar = \"" << uvSet << "\"\n";
   std::ostringstream s;
   s << Header() << "def Xform \"World\" {\n"
     << UvSphereMesh("Ball", slices, stacks, 1.0,
-                    "  texCoord2f[] primvars:st = [" + st.str() +
-                        "] (interpolation = \"vertex\")\n"
-                        "  rel material:binding = </World/Looks/Toon>\n")
+                    uvs + "  rel material:binding = </World/Looks/Toon>\n")
     << OrthoCamera(kSphereView)
     // rotateY 90: toward the light +X, so N·L = x on the image and the boundary is x = o(v).
     << "def DistantLight \"Key\" {\n  float inputs:intensity = 1\n  float xformOp:rotateY = 90\n"
@@ -848,10 +875,11 @@ int Alternations(const std::vector<double>& values, double a) {
   return count;
 }
 
-void CheckDetail(double periods) {
-  SCOPED_TRACE("periods " + std::to_string(periods));
+void CheckDetail(double periods, const std::string& uvSet = "st", bool faceVarying = false) {
+  SCOPED_TRACE("periods " + std::to_string(periods) + " on " + uvSet +
+               (faceVarying ? " (faceVarying)" : ""));
   Diagnostics diag;
-  auto stage = Open(DetailStage(periods), diag);
+  auto stage = Open(DetailStage(periods, uvSet, faceVarying), diag);
   ASSERT_TRUE(stage);
   RenderRequest request;
   request.resolution = glm::ivec2(kSphereRes);
@@ -889,6 +917,13 @@ TEST(DetailLighting, BoundaryOscillatesWithTheRequestedFrequencyInV) {
   CheckDetail(7.0);
 }
 
+// inputs:detail:primvar names the UV set: the boundary waves along st1's v, not along st's
+// (which here runs around the sphere).
+TEST(DetailLighting, FollowsTheUvSetTheMaterialNames) {
+  CheckDetail(3.0, "st1");
+  CheckDetail(3.0, "st1", true);
+}
+
 // The highlight ramp's detail inputs (§5.6 waves both ramps): light and view along +Z, so
 // H·N = N_z and the highlight's tone starts where N_z = δ_1 + o(v) (Eq. 5.12 on the threshold).
 constexpr double kHighlightThreshold = 0.5, kSpecularDetailStrength = 0.15;
@@ -896,16 +931,11 @@ const glm::vec3 kHighlightTone(0.8f, 0.7f, 0.5f);
 
 std::string SpecularDetailStage(double periods) {
   const int slices = 64, stacks = 64;
-  std::ostringstream st;
-  for (int j = 0; j <= stacks; ++j)
-    for (int i = 0; i <= slices; ++i)
-      st << (i || j ? ", " : "") << "(" << double(i) / slices << ", " << 1.0 - double(j) / stacks
-         << ")";
   std::ostringstream s;
   s.precision(9);
   s << Header() << "def Xform \"World\" {\n"
     << UvSphereMesh("Ball", slices, stacks, 1.0,
-                    "  texCoord2f[] primvars:st = [" + st.str() +
+                    "  texCoord2f[] primvars:st = [" + LatLongSt(slices, stacks) +
                         "] (interpolation = \"vertex\")\n"
                         "  rel material:binding = </World/Looks/Toon>\n")
     << OrthoCamera(kSphereView) << "def DistantLight \"Key\" {\n  float inputs:intensity = 1\n}\n"

@@ -515,6 +515,45 @@ TEST(LitSphereRender, StrokesFollowTheSurface) {
   EXPECT_GT(staticMismatch, compared / 4) << "the stroke pattern stayed fixed on screen";
 }
 
+// 5b. inputs:stroke:primvar names the UV set the strokes are read with: on a panel whose st1 is
+// st mirrored, strokes read through st1 are the strokes of a panel whose st is mirrored.
+TEST(LitSphereRender, StrokesAreReadThroughTheNamedUvSet) {
+  constexpr int kRes = 96;
+  const std::string stroke = WriteMap("stroke_uvset", 64, [](float u, float v) {
+    const float g = 0.5f + 0.4f * std::sin(2.0f * kPi * (1.5f * u + 0.5f * v));
+    return glm::vec4(g, g, g, 1.0f);
+  });
+  const std::string plain = "[(0, 0), (1, 0), (1, 1), (0, 1)]";
+  const std::string mirrored = "[(1, 0), (0, 0), (0, 1), (1, 1)]";
+  auto panel = [](const std::string& st, const std::string& st1) {
+    return "def Mesh \"Panel\" {\n"
+           "  uniform token subdivisionScheme = \"none\"\n"
+           "  int[] faceVertexCounts = [4]\n  int[] faceVertexIndices = [0, 1, 2, 3]\n"
+           "  point3f[] points = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]\n"
+           "  normal3f[] normals = [(0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1)] "
+           "(interpolation = \"vertex\")\n"
+           "  texCoord2f[] primvars:st = " +
+           st + " (interpolation = \"vertex\")\n" + "  texCoord2f[] primvars:st1 = " + st1 +
+           " (interpolation = \"vertex\")\n" + "  rel material:binding = </World/Looks/Ls>\n}\n";
+  };
+  auto material = [&](const std::string& uvSet) {
+    return LitSphereMaterial(
+        "Ls", Asset("diffuseMap", RadialMap()) + "    token inputs:specularModel = \"none\"\n" +
+                  Asset("stroke:file", stroke) + "    float inputs:stroke:strength = 0.6\n" +
+                  "    token inputs:stroke:primvar = \"" + uvSet + "\"\n");
+  };
+  const std::string light = Light("Key", 60.0f);
+  const RenderResult throughSt1 =
+      RenderStage(Stage(panel(plain, mirrored), light, material("st1")), kRes);
+  const RenderResult mirroredSt =
+      RenderStage(Stage(panel(mirrored, plain), light, material("st")), kRes);
+  const RenderResult plainSt =
+      RenderStage(Stage(panel(plain, mirrored), light, material("st")), kRes);
+  EXPECT_LE(MaxDifference(throughSt1, mirroredSt), 1e-5f)
+      << "the strokes were not read through st1";
+  EXPECT_GT(MaxDifference(throughSt1, plainSt), 0.1f) << "mirroring the strokes changes nothing";
+}
+
 // 6. Continuity through the hard cases L = V and L = -V (thesis 6.5.4): a 1° light step changes
 // each pixel by a bounded amount, with no NaN and no flip of the light frame. The map is smooth
 // in (u, v) and constant on its rim (r = 1 is one point of the sphere: N = -L), the highlight a

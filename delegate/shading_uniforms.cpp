@@ -35,6 +35,7 @@ void SetLitSphereUniforms(const GlProgram& p, const std::string& name,
                           const sl::LitSphereParams& ls) {
   p.SetUniform(name + ".specularModel", ls.specularModel);
   p.SetUniform(name + ".orientation", ls.orientation);
+  p.SetUniform(name + ".lightViewRoll", ls.lightViewRoll);
   p.SetUniform(name + ".highlightTranslate", ls.highlightTranslate);
   p.SetUniform(name + ".highlightRotate", ls.highlightRotate);
   p.SetUniform(name + ".highlightScale", ls.highlightScale);

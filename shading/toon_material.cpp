@@ -171,6 +171,11 @@ LitSphereMaterial ReadLitSphereMaterial(const ShaderNode& node, Diagnostics& dia
   m.orientation = o == "tangent" ? LitSphereOrientation::Tangent
                   : o == "view"  ? LitSphereOrientation::View
                                  : LitSphereOrientation::Light;
+  m.orientationRoll = Float(node, "orientation:roll", m.orientationRoll);
+  if (!std::isfinite(m.orientationRoll)) {
+    diag.Warning(Where(node), "inputs:orientation:roll is not finite; using 0");
+    m.orientationRoll = 0.0f;
+  }
   m.highlightTranslate = Float2(node, "highlight:translate", m.highlightTranslate);
   m.highlightRotate = Float(node, "highlight:rotate", m.highlightRotate);
   m.highlightScale = Float2(node, "highlight:scale", m.highlightScale);
@@ -256,6 +261,7 @@ sl::LitSphereParams ToShaderParams(const LitSphereMaterial& m) {
   p.orientation = m.orientation == LitSphereOrientation::Tangent ? sl::HDS_ORIENT_TANGENT
                   : m.orientation == LitSphereOrientation::View  ? sl::HDS_ORIENT_VIEW
                                                                  : sl::HDS_ORIENT_LIGHT;
+  p.lightViewRoll = glm::radians(m.orientationRoll);
   p.highlightTranslate = m.highlightTranslate;
   p.highlightRotate = glm::radians(m.highlightRotate);
   p.highlightScale = m.highlightScale;

@@ -59,6 +59,7 @@ struct LitSphereMaterial {
   std::string specularMap;
   SpecularModel specularModel = SpecularModel::Blinn;
   LitSphereOrientation orientation = LitSphereOrientation::Light;
+  float orientationRoll = 0.0f;  // degrees about L, the `light` orientation's light view
   glm::vec2 highlightTranslate = glm::vec2(0.0f);
   float highlightRotate = 0.0f;  // degrees
   glm::vec2 highlightScale = glm::vec2(1.0f);

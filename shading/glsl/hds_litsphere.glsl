@@ -71,12 +71,26 @@ HDS_FN LightSpaceFrame hdsTangentFrame(vec3 z, vec3 T, vec3 B) {
   return f;
 }
 
+// The light view turned about z by `roll` radians (§6.5.4: the light view set by hand): x toward
+// y for a positive roll, so with the light at the camera the map turns counter-clockwise on
+// screen.
+HDS_FN LightSpaceFrame hdsRollFrame(LightSpaceFrame f, float roll) {
+  float c = cos(roll);
+  float s = sin(roll);
+  LightSpaceFrame r;
+  r.z = f.z;
+  r.x = f.x * c + f.y * s;
+  r.y = f.y * c - f.x * s;
+  return r;
+}
+
+// `roll` (radians) turns the light view of the `light` orientation only.
 HDS_FN LightSpaceFrame hdsOrientedFrame(int orientation, vec3 z, vec3 Vx, vec3 Vy, vec3 Vz, vec3 T,
-                                 vec3 B) {
+                                 vec3 B, float roll) {
   if (orientation == HDS_ORIENT_TANGENT) {
     return hdsTangentFrame(z, T, B);
   }
-  return hdsLightViewFrame(z, Vx, Vy, Vz);
+  return hdsRollFrame(hdsLightViewFrame(z, Vx, Vy, Vz), roll);
 }
 
 // Light-space coordinates of a vector (Eq. 6.2).
@@ -153,6 +167,7 @@ HDS_FN float hdsStrokeOffset(float gray, float strength) {
 struct LitSphereParams {
   int specularModel;        // HDS_SPECULAR_*
   int orientation;          // HDS_ORIENT_*
+  float lightViewRoll;      // radians about L of the `light` orientation's view (hdsRollFrame)
   vec2 highlightTranslate;  // (α, β) of Eq. 6.6
   float highlightRotate;    // φ of Eq. 6.7, radians
   vec2 highlightScale;      // (γ, δ) of Eq. 6.8
@@ -219,7 +234,7 @@ HDS_FN LitSphereCoords hdsLitSphereCoords(LitSphereParams p, vec3 N, vec3 V, vec
     c.specularVisible = p.specularModel == HDS_SPECULAR_NONE ? 0.0f : 1.0f;
     return c;
   }
-  LightSpaceFrame diffuseFrame = hdsOrientedFrame(p.orientation, L, Vx, Vy, Vz, T, B);
+  LightSpaceFrame diffuseFrame = hdsOrientedFrame(p.orientation, L, Vx, Vy, Vz, T, B, p.lightViewRoll);
   c.diffuseSt = hdsLitSphereUvToSt(hdsLitSphereOffsetUv(hdsToLightSpace(N, diffuseFrame), h));
   c.specularSt = vec2(0.5f);
   if (p.specularModel == HDS_SPECULAR_NONE) {
@@ -232,7 +247,8 @@ HDS_FN LitSphereCoords hdsLitSphereCoords(LitSphereParams p, vec3 N, vec3 V, vec
   } else {
     // Blinn: the modified half vector H' (Eq. 6.4) in place of L in Eq. 6.2.
     LightSpaceFrame halfFrame =
-        hdsOrientedFrame(p.orientation, hdsModifiedHalfVector(L, V), Vx, Vy, Vz, T, B);
+        hdsOrientedFrame(p.orientation, hdsModifiedHalfVector(L, V), Vx, Vy, Vz, T, B,
+                         p.lightViewRoll);
     specularNl = hdsToLightSpace(N, halfFrame);
   }
   vec2 uv = hdsHighlightTransform(hdsLitSphereOffsetUv(specularNl, h), p.highlightTranslate,

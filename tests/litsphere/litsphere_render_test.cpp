@@ -322,6 +322,51 @@ TEST(LitSphereRender, ThetaSectorsLandAroundTheLightInLightSpaceDirections) {
   }
 }
 
+// 2b. inputs:orientation:roll sets the light view by hand (§6.5.4): the frame of test 2 turned
+// about L by the roll, L_x toward L_y, so the map's sectors turn around the light's spot.
+TEST(LitSphereRender, OrientationRollTurnsTheLightViewAboutTheLight) {
+  const glm::vec4 kRight(1, 0, 0, 1), kUp(0, 1, 0, 1), kLeft(0, 0, 1, 1), kDown(1, 1, 0, 1);
+  const std::string map = WriteMap("quadrants_roll", 128, [&](float u, float v) {
+    const float theta = std::atan2(v, u) * 180.0f / kPi;
+    if (theta >= -45.0f && theta < 45.0f) return kRight;
+    if (theta >= 45.0f && theta < 135.0f) return kUp;
+    if (theta >= -135.0f && theta < -45.0f) return kDown;
+    return kLeft;
+  });
+  const float t = glm::radians(30.0f);
+  struct Case {
+    float tilt, roll;
+    glm::vec3 L, x, y;  // the unrolled light frame (test 2)
+  };
+  const Case cases[] = {
+      {0.0f, 90.0f, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}},
+      {30.0f, 30.0f, {std::sin(t), 0, std::cos(t)}, {std::cos(t), 0, -std::sin(t)}, {0, 1, 0}},
+      {30.0f, -60.0f, {std::sin(t), 0, std::cos(t)}, {std::cos(t), 0, -std::sin(t)}, {0, 1, 0}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE("tilt " + std::to_string(c.tilt) + ", roll " + std::to_string(c.roll));
+    std::ostringstream roll;
+    roll << "    float inputs:orientation:roll = " << c.roll << "\n";
+    RenderResult img = RenderStage(
+        SphereStage(Light("Key", c.tilt, 0.0f), Asset("diffuseMap", map) + roll.str() +
+                                                    "    token inputs:specularModel = \"none\"\n"),
+        96, true);
+    const float r = glm::radians(c.roll);
+    const glm::vec3 x = std::cos(r) * c.x + std::sin(r) * c.y;
+    const glm::vec3 y = std::cos(r) * c.y - std::sin(r) * c.x;
+    const float b = glm::radians(40.0f);
+    const std::pair<glm::vec3, glm::vec4> probes[] = {
+        {x, kRight}, {y, kUp}, {-x, kLeft}, {-y, kDown}};
+    for (const auto& [axis, color] : probes) {
+      float d = 0;
+      const glm::ivec2 p = PixelFacing(img, std::cos(b) * c.L + std::sin(b) * axis, &d);
+      ASSERT_GT(d, 0.99f);
+      EXPECT_LT(glm::length(Rgb(img, p.x, p.y) - glm::vec3(color)), 0.05f)
+          << "pixel " << p.x << "," << p.y << " for sector " << color.x << color.y << color.z;
+    }
+  }
+}
+
 // 3. The highlight transforms (Eq. 6.6 - 6.8) on a specular map that is a small bright disk
 // (radius 0.12 in map units). The light is on the view axis, so the Blinn half vector is V and the
 // light frame is the camera's: a pixel at screen (x, y) on the unit sphere has the map point
@@ -646,7 +691,8 @@ TEST(LitSphereRender, GpuMatchesCpuReferenceAtSamplePixels) {
         "    float2 inputs:highlight:translate = (0.1, -0.05)\n"
         "    float inputs:highlight:rotate = 30\n"
         "    float2 inputs:highlight:scale = (1.5, 0.8)\n"
-        "    float inputs:rim:strength = 0.5\n    float inputs:rim:size = 30\n";
+        "    float inputs:rim:strength = 0.5\n    float inputs:rim:size = 30\n"
+        "    float inputs:orientation:roll = 25\n";
     // The tangent orientation reads dPdu: a sphere with st (u around, v up) gives it.
     std::ostringstream st;
     st << "  texCoord2f[] primvars:st = [";

@@ -31,6 +31,7 @@ HDS_FN KernelOut hdsTestKernel(vec4 n, vec4 v, vec4 l, vec4 p) {
   LitSphereParams ls;
   ls.specularModel = HDS_SPECULAR_BLINN;
   ls.orientation = HDS_ORIENT_LIGHT;
+  ls.lightViewRoll = 0.4f;
   ls.highlightTranslate = vec2(0.1f, -0.05f);
   ls.highlightRotate = 0.3f;
   ls.highlightScale = vec2(0.8f, 1.2f);

@@ -68,6 +68,7 @@ inline sl::LitSphereParams DefaultLitSphere() {
   sl::LitSphereParams p;
   p.specularModel = sl::HDS_SPECULAR_BLINN;
   p.orientation = sl::HDS_ORIENT_LIGHT;
+  p.lightViewRoll = 0.0f;
   p.highlightTranslate = glm::vec2(0.0f);
   p.highlightRotate = 0.0f;
   p.highlightScale = glm::vec2(1.0f);

@@ -131,6 +131,7 @@ TEST(ToonMaterial, LitSphereInputsAndUnknownSurface) {
   n.inputs["highlight:scale"] = Value::Numbers("float2", {0.5, 2}, false);
   n.inputs["rim:strength"] = Value::Number("float", 0.5);
   n.inputs["rim:size"] = Value::Number("float", 45);
+  n.inputs["orientation:roll"] = Value::Number("float", -30);
   Diagnostics diag;
   LitSphereMaterial m = ReadLitSphereMaterial(n, diag);
   EXPECT_TRUE(diag.All().empty());
@@ -139,6 +140,7 @@ TEST(ToonMaterial, LitSphereInputsAndUnknownSurface) {
   sl::LitSphereParams p = ToShaderParams(m);
   EXPECT_NEAR(p.highlightRotate, sl::HDS_PI / 2, 1e-6f);
   EXPECT_NEAR(p.rimSize, sl::HDS_PI / 4, 1e-6f);
+  EXPECT_NEAR(p.lightViewRoll, -sl::HDS_PI / 6, 1e-6f);
   EXPECT_EQ(p.highlightScale, glm::vec2(0.5f, 2.0f));
   EXPECT_EQ(p.orientation, sl::HDS_ORIENT_TANGENT);
   EXPECT_EQ(p.strokeStrength, 1.0f);

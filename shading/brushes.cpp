@@ -198,8 +198,10 @@ std::vector<float> IntensityBrush(const OffsetMesh& mesh, const std::vector<floa
   return result;
 }
 
-std::vector<float> SmoothingBrush(const OffsetMesh& mesh, const std::vector<float>& brightness,
-                                  const std::vector<float>& offsets,
+// §4.5.4: the stored offsets are filtered by a weighted mean over connected vertices and L·N is
+// left as it is, so a stroke over unpainted surface changes nothing (docs/paint.md, "Smoothing
+// brush", measures this against averaging L·N + o).
+std::vector<float> SmoothingBrush(const OffsetMesh& mesh, const std::vector<float>& offsets,
                                   const std::vector<glm::dvec3>& centerline,
                                   const BrushSettings& settings, PaintReport& report) {
   const auto startDistance = Clock::now();
@@ -207,25 +209,23 @@ std::vector<float> SmoothingBrush(const OffsetMesh& mesh, const std::vector<floa
   report.distanceMs = MillisecondsSince(startDistance);
   const double strength = std::clamp(settings.magnitude, 0.0, 1.0);
   const std::vector<glm::dvec3>& positions = mesh.Positions();
-  auto term = [&](int v) { return double(brightness[v]) + double(offsets[v]); };
   std::vector<float> result = offsets;
   const auto startEvaluate = Clock::now();
   for (int v : field.reached) {
     const double d = field.distance[v];
     if (!(d < settings.radius)) continue;
     ++report.verticesInC;
-    // Inverse-edge-length weighted mean of the neighbours' effective term (reads o_k only).
+    // Inverse-edge-length weighted mean of the neighbours' offsets (reads o_k only).
     double sum = 0.0, weightSum = 0.0;
     for (const int* n = mesh.NeighborBegin(v); n != mesh.NeighborEnd(v); ++n) {
       const double length = glm::length(positions[*n] - positions[v]);
       const double weight = length > 0.0 ? 1.0 / length : 0.0;
-      sum += weight * term(*n);
+      sum += weight * double(offsets[*n]);
       weightSum += weight;
     }
     if (!(weightSum > 0.0) || !std::isfinite(sum / weightSum)) continue;
     const double alpha = strength * Falloff(d, settings.radius);
-    const double smoothed = (1.0 - alpha) * term(v) + alpha * (sum / weightSum);
-    result[v] = static_cast<float>(smoothed - double(brightness[v]));
+    result[v] = static_cast<float>((1.0 - alpha) * double(offsets[v]) + alpha * (sum / weightSum));
   }
   report.evaluateMs = MillisecondsSince(startEvaluate);
   report.verticesInD = report.verticesInC;
@@ -282,7 +282,7 @@ std::vector<float> ApplyBrush(const OffsetMesh& mesh, const std::vector<float>& 
   } else if (settings.brush == BrushKind::Intensity) {
     result = IntensityBrush(mesh, offsets, centerline, settings, report);
   } else {
-    result = SmoothingBrush(mesh, brightness, offsets, centerline, settings, report);
+    result = SmoothingBrush(mesh, offsets, centerline, settings, report);
   }
   for (size_t v = 0; v < result.size() && v < offsets.size(); ++v)
     report.changedVertices += result[v] != offsets[v] ? 1 : 0;

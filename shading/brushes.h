@@ -9,8 +9,8 @@
 //    the RBF of Eq. 4.7. Vertices outside D keep their offsets bit for bit.
 //  - Intensity brush: adds (light) or subtracts (dark) `magnitude` with a smooth-step falloff
 //    across the radius.
-//  - Smoothing brush: averages the effective term (brightness + offset) over mesh neighbours
-//    inside the radius and converts back to an offset, so L.N itself is preserved.
+//  - Smoothing brush: replaces each offset inside the radius by a weighted mean of its
+//    neighbours' offsets (§4.5.4); the brightness term L.N is left as it is.
 
 #include <shading/offset_mesh.h>
 #include <shading/rbf.h>

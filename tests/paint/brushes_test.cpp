@@ -2,7 +2,9 @@
 #include <shading/brushes.h>
 #include <shading/surface_distance.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "paint_test_util.h"
@@ -326,7 +328,7 @@ TEST(IntensityBrush, AddsWithSmoothFalloffInsideTheRadiusOnly) {
   for (size_t v = 0; v < before.size(); ++v) EXPECT_LE(darker[v], before[v]);
 }
 
-TEST(SmoothingBrush, SmoothsTheEffectiveTermInsideTheRadiusOnly) {
+TEST(SmoothingBrush, SmoothsTheOffsetsInsideTheRadiusOnly) {
   Scene scene;
   const int vertex = scene.mesh.NearestVertex(SpherePoint(90, 90));
   const std::vector<glm::dvec3> centerline = {scene.mesh.Positions()[vertex]};
@@ -350,12 +352,126 @@ TEST(SmoothingBrush, SmoothsTheEffectiveTermInsideTheRadiusOnly) {
       EXPECT_EQ(smoothed[v], spiky[v]);
     }
   EXPECT_GT(report.verticesInC, 5);
-  // It smooths L.N + o, not o: offsets that make the term constant are left as they are.
-  std::vector<float> flatTerm(scene.mesh.VertexCount());
-  for (size_t v = 0; v < flatTerm.size(); ++v) flatTerm[v] = 0.5f - scene.brightness[v];
-  const std::vector<float> kept =
-      ApplyBrush(scene.mesh, scene.brightness, flatTerm, centerline, settings, &report);
-  for (size_t v = 0; v < kept.size(); ++v) EXPECT_NEAR(kept[v], flatTerm[v], 1e-6);
+  // It filters o and keeps L.N (§4.5.4): where nothing is painted a stroke changes nothing,
+  // and a uniform offset is already smooth.
+  for (const float uniform : {0.0f, -0.2f}) {
+    const std::vector<float> flat(scene.mesh.VertexCount(), uniform);
+    const std::vector<float> kept =
+        ApplyBrush(scene.mesh, scene.brightness, flat, centerline, settings, &report);
+    for (size_t v = 0; v < kept.size(); ++v) EXPECT_NEAR(kept[v], uniform, 1e-6);
+  }
+}
+
+// The thesis' Fig. 4.7 situation, measured for docs/paint.md ("Smoothing brush"): a dark
+// boundary stroke on the lit side of a sphere, then smoothing strokes along it, with the
+// offsets filtered (§4.5.4, ApplyBrush) and, for comparison, L.N + o filtered and L.N taken off
+// again (the form this brush had before). Prints the table docs/paint.md quotes.
+struct SmoothingMeasure {
+  double roughness = 0;  // RMS umbrella Laplacian of L.N + o over the smoothed vertices
+  int sideChanges = 0;   // vertices whose lit/dark side (threshold 0.3) changed
+  double maxChange = 0;  // max |change of L.N + o|
+};
+
+// The other form: L.N + o averaged with the brush's weights and falloff, L.N taken off again.
+std::vector<float> SmoothEffectiveTerm(const OffsetMesh& mesh, const std::vector<float>& lightDotN,
+                                       const std::vector<float>& offsets,
+                                       const SurfaceDistanceField& field, double radius) {
+  std::vector<float> out = offsets;
+  const std::vector<glm::dvec3>& p = mesh.Positions();
+  for (int v : field.reached) {
+    const double d = field.distance[v];
+    if (!(d < radius)) continue;
+    double sum = 0, wsum = 0;
+    for (const int* n = mesh.NeighborBegin(v); n != mesh.NeighborEnd(v); ++n) {
+      const double w = 1.0 / glm::length(p[*n] - p[v]);
+      sum += w * (double(lightDotN[*n]) + offsets[*n]);
+      wsum += w;
+    }
+    const double t = d / radius, alpha = 1.0 - t * t * (3.0 - 2.0 * t);  // the brush's falloff
+    const double term = double(lightDotN[v]) + offsets[v];
+    out[v] = float((1.0 - alpha) * term + alpha * sum / wsum - lightDotN[v]);
+  }
+  return out;
+}
+
+SmoothingMeasure Measure(const Scene& scene, const SurfaceDistanceField& field, double radius,
+                         const std::vector<float>& before, const std::vector<float>& after) {
+  SmoothingMeasure m;
+  const std::vector<glm::dvec3>& p = scene.mesh.Positions();
+  int count = 0;
+  for (int v : field.reached) {
+    if (!(field.distance[v] < radius)) continue;
+    double sum = 0, wsum = 0;
+    for (const int* n = scene.mesh.NeighborBegin(v); n != scene.mesh.NeighborEnd(v); ++n) {
+      const double w = 1.0 / glm::length(p[*n] - p[v]);
+      sum += w * (double(scene.brightness[*n]) + after[*n]);
+      wsum += w;
+    }
+    const double term = double(scene.brightness[v]) + after[v];
+    m.roughness += (term - sum / wsum) * (term - sum / wsum);
+    ++count;
+    m.sideChanges += (term >= kThreshold) != (scene.brightness[v] + before[v] >= kThreshold);
+    m.maxChange = std::max(m.maxChange, std::abs(double(after[v]) - before[v]));
+  }
+  m.roughness = std::sqrt(m.roughness / std::max(1, count));
+  return m;
+}
+
+// The thesis' Fig. 4.7 situation, measured for docs/paint.md ("Smoothing brush"): a dark
+// boundary stroke on the lit side of a sphere, then smoothing strokes along it, with the
+// offsets filtered (§4.5.4, ApplyBrush) and, for comparison, L.N + o filtered (the form this
+// brush had before). Then the same strokes where nothing is painted, across the light's own
+// boundary. Prints the tables docs/paint.md quotes.
+TEST(SmoothingBrush, Fig47FilteringTheOffsetsSmoothsAsMuchAndKeepsLDotN) {
+  Scene scene;
+  const std::vector<glm::dvec3> centerline = {SpherePoint(70, 10), SpherePoint(90, 20),
+                                              SpherePoint(110, 30)};
+  PaintReport report;
+  const std::vector<float> painted =
+      ApplyBrush(scene.mesh, scene.brightness, scene.offsets, centerline,
+                 Boundary(PaintMode::Dark, 0.15, 0.15), &report);
+  ASSERT_TRUE(report.ok) << report.error;
+  BrushSettings smooth;
+  smooth.brush = BrushKind::Smooth;
+  smooth.radius = 0.45;  // over C, the band and unpainted surface beyond it
+  smooth.magnitude = 1.0;
+  const SurfaceDistanceField field = ComputeSurfaceDistance(scene.mesh, centerline, smooth.radius);
+  const double before = Measure(scene, field, smooth.radius, painted, painted).roughness;
+  std::printf("Fig. 4.7: RMS Laplacian of L.N + o in the stroke, side changes (threshold %.1f)\n",
+              kThreshold);
+  std::printf("strokes  offsets filtered   L.N + o filtered\n");
+  std::printf("0        %.5f            %.5f\n", before, before);
+  std::vector<float> offsets = painted, termForm = painted;
+  SmoothingMeasure a, b;
+  for (int stroke = 1; stroke <= 5; ++stroke) {
+    offsets = ApplyBrush(scene.mesh, scene.brightness, offsets, centerline, smooth, &report);
+    termForm = SmoothEffectiveTerm(scene.mesh, scene.brightness, termForm, field, smooth.radius);
+    a = Measure(scene, field, smooth.radius, painted, offsets);
+    b = Measure(scene, field, smooth.radius, painted, termForm);
+    std::printf("%d        %.5f, %2d        %.5f, %2d\n", stroke, a.roughness, a.sideChanges,
+                b.roughness, b.sideChanges);
+  }
+  // Both forms smooth the painted distribution alike (L.N is smooth: they differ by its
+  // Laplacian only).
+  EXPECT_LT(a.roughness, 0.7 * before);
+  EXPECT_LE(a.roughness, 1.02 * b.roughness);
+
+  // Nothing painted, a stroke across the terminator (L.N = 0.3 at azimuth 72.5°).
+  const std::vector<glm::dvec3> across = {SpherePoint(80, 60), SpherePoint(90, 72.5),
+                                          SpherePoint(100, 85)};
+  const SurfaceDistanceField acrossField =
+      ComputeSurfaceDistance(scene.mesh, across, smooth.radius);
+  std::vector<float> zeroA = scene.offsets, zeroB = scene.offsets;
+  for (int stroke = 1; stroke <= 5; ++stroke) {
+    zeroA = ApplyBrush(scene.mesh, scene.brightness, zeroA, across, smooth, &report);
+    zeroB = SmoothEffectiveTerm(scene.mesh, scene.brightness, zeroB, acrossField, smooth.radius);
+  }
+  a = Measure(scene, acrossField, smooth.radius, scene.offsets, zeroA);
+  b = Measure(scene, acrossField, smooth.radius, scene.offsets, zeroB);
+  std::printf("unpainted, 5 strokes: max |change of L.N + o| %.2e vs %.2e, side changes %d vs %d\n",
+              a.maxChange, b.maxChange, a.sideChanges, b.sideChanges);
+  EXPECT_EQ(a.maxChange, 0.0);   // L.N is kept where nothing was painted
+  EXPECT_GT(b.maxChange, 1e-3);  // the term form paints there
 }
 
 }  // namespace

@@ -212,7 +212,7 @@ TEST_F(PaintToolTest, IntensityBrushChangesOnlyInsideItsRadius) {
   EXPECT_GT(lit, 10);
 }
 
-// Test 3c: the smoothing brush evens the effective term out inside its radius and leaves every
+// Test 3c: the smoothing brush evens the painted offsets out inside its radius and leaves every
 // other vertex as the previous stroke left it.
 TEST_F(PaintToolTest, SmoothingBrushEvensOutOnlyInsideItsRadius) {
   // A patch with no band, so its boundary is a step of the term across one edge.

@@ -104,6 +104,8 @@ ToonMaterial ReadToonMaterial(const ShaderNode& node, Diagnostics& diag) {
   m.edgeThickness = Float(node, "edge:thickness", m.edgeThickness);
   m.detailStrength = FloatArray(node, "detail:strength", {});
   m.detailFrequency = FloatArray(node, "detail:frequency", {});
+  m.detailSpecularStrength = FloatArray(node, "detail:specularStrength", {});
+  m.detailSpecularFrequency = FloatArray(node, "detail:specularFrequency", {});
   m.detailPrimvar = Token(node, "detail:primvar", m.detailPrimvar);
   m.opacity.constant = ReadUnitInput(node, "opacity", 1.0f, diag);
   m.opacity.threshold = ReadUnitInput(node, "opacityThreshold", 0.0f, diag);
@@ -119,6 +121,11 @@ LitSphereMaterial ReadLitSphereMaterial(const ShaderNode& node, Diagnostics& dia
   m.orientation = o == "tangent" ? LitSphereOrientation::Tangent
                   : o == "view"  ? LitSphereOrientation::View
                                  : LitSphereOrientation::Light;
+  m.orientationRoll = Float(node, "orientation:roll", m.orientationRoll);
+  if (!std::isfinite(m.orientationRoll)) {
+    diag.Warning(Where(node), "inputs:orientation:roll is not finite; using 0");
+    m.orientationRoll = 0.0f;
+  }
   m.highlightTranslate = Float2(node, "highlight:translate", m.highlightTranslate);
   m.highlightRotate = Float(node, "highlight:rotate", m.highlightRotate);
   m.highlightScale = Float2(node, "highlight:scale", m.highlightScale);
@@ -195,8 +202,8 @@ sl::ToonParams ToShaderParams(const ToonMaterial& m) {
   p.diffuseStPlacement = glm::vec4(m.diffuseStScale, m.diffuseStOffset);
   p.diffuseEffects =
       ToShaderEffects(m.edgeWidth, m.edgeHeight, m.detailStrength, m.detailFrequency);
-  p.specularEffects =
-      ToShaderEffects(m.edgeSpecularWidth, m.edgeSpecularHeight, {}, {});  // detail: diffuse only
+  p.specularEffects = ToShaderEffects(m.edgeSpecularWidth, m.edgeSpecularHeight,
+                                      m.detailSpecularStrength, m.detailSpecularFrequency);
   return p;
 }
 
@@ -206,6 +213,7 @@ sl::LitSphereParams ToShaderParams(const LitSphereMaterial& m) {
   p.orientation = m.orientation == LitSphereOrientation::Tangent ? sl::HDS_ORIENT_TANGENT
                   : m.orientation == LitSphereOrientation::View  ? sl::HDS_ORIENT_VIEW
                                                                  : sl::HDS_ORIENT_LIGHT;
+  p.lightViewRoll = glm::radians(m.orientationRoll);
   p.highlightTranslate = m.highlightTranslate;
   p.highlightRotate = glm::radians(m.highlightRotate);
   p.highlightScale = m.highlightScale;

@@ -42,7 +42,9 @@ struct ToonMaterial {
   std::vector<float> edgeWidth, edgeHeight;                  // β^w, β^h of the diffuse ramp
   std::vector<float> edgeSpecularWidth, edgeSpecularHeight;  // the same for the highlight ramp
   float edgeThickness = 4.0f;                          // edge field width in pixels at 1080 lines
-  std::vector<float> detailStrength, detailFrequency;  // γ^s, γ^f
+  std::vector<float> detailStrength, detailFrequency;  // γ^s, γ^f of the diffuse ramp
+  // γ^s, γ^f of the highlight ramp (§5.6 waves both ramps' boundaries).
+  std::vector<float> detailSpecularStrength, detailSpecularFrequency;
   std::string detailPrimvar = "st";
   bool fromPreviewSurface = false;  // a non-stylized surface's look (shading/surface_look.h)
   bool useDisplayColor = false;     // the prim's displayColor multiplies the diffuse tones
@@ -57,6 +59,7 @@ struct LitSphereMaterial {
   std::string specularMap;
   SpecularModel specularModel = SpecularModel::Blinn;
   LitSphereOrientation orientation = LitSphereOrientation::Light;
+  float orientationRoll = 0.0f;  // degrees about L, the `light` orientation's light view
   glm::vec2 highlightTranslate = glm::vec2(0.0f);
   float highlightRotate = 0.0f;  // degrees
   glm::vec2 highlightScale = glm::vec2(1.0f);

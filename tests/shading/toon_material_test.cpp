@@ -28,6 +28,8 @@ TEST(ToonMaterial, ReadsRampsAndEffectsByInputName) {
   n.inputs["edge:height"] = Floats({0, 0.5});
   n.inputs["detail:strength"] = Floats({0, 0.1, 0.2});
   n.inputs["detail:frequency"] = Floats({0, 30, 40});
+  n.inputs["detail:specularStrength"] = Floats({0, 0.15});
+  n.inputs["detail:specularFrequency"] = Floats({0, 25});
   n.resolvedAssets["diffuseTexture"] = "/abs/wood.png";
   Diagnostics diag;
   ToonMaterial m = ReadToonMaterial(n, diag);
@@ -47,6 +49,10 @@ TEST(ToonMaterial, ReadsRampsAndEffectsByInputName) {
   EXPECT_FLOAT_EQ(p.diffuseEffects.edgeWidth[1], 0.3f);
   EXPECT_EQ(p.diffuseEffects.edgeWidth[2], 0.0f);  // missing entries are 0
   EXPECT_FLOAT_EQ(p.diffuseEffects.detailFrequency[2], 40.0f);
+  // The highlight ramp's own detail inputs reach its tones (§5.6 on both ramps).
+  EXPECT_FLOAT_EQ(p.specularEffects.detailStrength[1], 0.15f);
+  EXPECT_FLOAT_EQ(p.specularEffects.detailFrequency[1], 25.0f);
+  EXPECT_EQ(p.specularEffects.detailStrength[0], 0.0f);
   EXPECT_EQ(p.diffuseColor, glm::vec3(1, 0.5f, 0.25f));
 }
 
@@ -125,6 +131,7 @@ TEST(ToonMaterial, LitSphereInputsAndUnknownSurface) {
   n.inputs["highlight:scale"] = Value::Numbers("float2", {0.5, 2}, false);
   n.inputs["rim:strength"] = Value::Number("float", 0.5);
   n.inputs["rim:size"] = Value::Number("float", 45);
+  n.inputs["orientation:roll"] = Value::Number("float", -30);
   Diagnostics diag;
   LitSphereMaterial m = ReadLitSphereMaterial(n, diag);
   EXPECT_TRUE(diag.All().empty());
@@ -133,6 +140,7 @@ TEST(ToonMaterial, LitSphereInputsAndUnknownSurface) {
   sl::LitSphereParams p = ToShaderParams(m);
   EXPECT_NEAR(p.highlightRotate, sl::HDS_PI / 2, 1e-6f);
   EXPECT_NEAR(p.rimSize, sl::HDS_PI / 4, 1e-6f);
+  EXPECT_NEAR(p.lightViewRoll, -sl::HDS_PI / 6, 1e-6f);
   EXPECT_EQ(p.highlightScale, glm::vec2(0.5f, 2.0f));
   EXPECT_EQ(p.orientation, sl::HDS_ORIENT_TANGENT);
   EXPECT_EQ(p.strokeStrength, 1.0f);

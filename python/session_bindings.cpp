@@ -11,6 +11,7 @@
 
 #include "delegate/aov.h"
 #include "delegate/render_session.h"
+#include "delegate/request_names.h"
 #include "python/bindings.h"
 #include "python/stage.h"
 #include "schemas/stage_files.h"
@@ -76,13 +77,6 @@ struct PySession {
   std::unique_ptr<FrameWriter> writer;
 };
 
-bool ParseDefaultLights(const std::string& v, DefaultLightsMode* mode) {
-  if (v == "auto") return *mode = DefaultLightsMode::Auto, true;
-  if (v == "on") return *mode = DefaultLightsMode::On, true;
-  if (v == "off") return *mode = DefaultLightsMode::Off, true;
-  return false;
-}
-
 // Diagnostics from `from` on that stop a strict render, as `render --strict` stops.
 void ThrowIfStrict(const std::vector<Diagnostic>& all, size_t from, const std::string& when) {
   for (size_t i = from; i < all.size(); ++i)
@@ -131,22 +125,10 @@ std::unique_ptr<PySession> MakeSession(
     if (*subdiv < 0 || *subdiv > 8) throw py::value_error("subdiv expects 0..8");
     level = *subdiv;
   }
-  if (edgeMethod) {
-    if (*edgeMethod == "exact")
-      r.edgeMethod = EdgeFieldMethod::Exact;
-    else if (*edgeMethod == "sparse")
-      r.edgeMethod = EdgeFieldMethod::Sparse;
-    else
-      throw py::value_error("edge_method expects 'exact' or 'sparse'");
-  }
-  if (precision) {
-    if (*precision == "float")
-      r.precision = ColorPrecision::Float32;
-    else if (*precision == "half")
-      r.precision = ColorPrecision::Float16;
-    else
-      throw py::value_error("precision expects 'float' or 'half'");
-  }
+  if (edgeMethod && !ParseEdgeFieldMethod(*edgeMethod, &r.edgeMethod))
+    throw py::value_error("edge_method expects 'exact' or 'sparse'");
+  if (precision && !ParseColorPrecision(*precision, &r.precision))
+    throw py::value_error("precision expects 'float' or 'half'");
   r.relight = relight;
   if (!ParseDefaultLights(defaultLights, &r.defaultLights))
     throw py::value_error("default_lights expects 'auto', 'on' or 'off'");

@@ -116,6 +116,9 @@ USES = ("preview", "lookdev", "final")
 
 # A second error column drawn in the same plot (same units as the error column).
 SECOND_SERIES = {"subdivision": "terminator_px"}
+# Knobs that measure a feature over settings no preset chooses (ink lines over resolutions):
+# reported, not recommended.
+REPORT_ONLY = {"lines"}
 # Rows where this column is > 0 are another kind of setting, drawn as their own line.
 FAMILIES = {"subdivision": ("limit_rate", "limit evaluation")}
 
@@ -166,12 +169,13 @@ def main():
         png = os.path.join(a.out, knob["id"] + ".png")
         plot(knob, png)
         rel = os.path.relpath(png, md_dir)
-        name, preview, lookdev, final = BUDGETS.get(
-            knob["id"], (knob["error_column"], float("inf"), float("inf"), 0.0))
-        picks = [cheapest_under(knob, budget) for budget in (preview, lookdev, final)]
-        lines.append("| %s | %s ≤ %.3g / %.3g / %.3g | %s | %s | %s |" % (
-            (knob["title"], name, preview, lookdev, final) + tuple(picks)))
-        presets["knobs"][knob["id"]] = dict(zip(USES, picks))
+        if knob["id"] not in REPORT_ONLY:
+            name, preview, lookdev, final = BUDGETS.get(
+                knob["id"], (knob["error_column"], float("inf"), float("inf"), 0.0))
+            picks = [cheapest_under(knob, budget) for budget in (preview, lookdev, final)]
+            lines.append("| %s | %s ≤ %.3g / %.3g / %.3g | %s | %s | %s |" % (
+                (knob["title"], name, preview, lookdev, final) + tuple(picks)))
+            presets["knobs"][knob["id"]] = dict(zip(USES, picks))
         s = ["## " + knob["title"], "",
              "Stage `%s`. Reference: %s." % (os.path.relpath(knob["stage"], os.getcwd())
                                              if os.path.isabs(knob["stage"]) else knob["stage"],

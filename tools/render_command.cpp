@@ -14,6 +14,7 @@
 #include "base/temporary_file.h"
 #include "delegate/aov.h"
 #include "delegate/render_session.h"
+#include "delegate/request_names.h"
 #include "schemas/stage.h"
 #include "schemas/stage_files.h"
 #include "schemas/stage_open.h"
@@ -196,13 +197,7 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
     } else if (a == "--default-lights") {
       std::string v;
       if (!args.Value(&v)) return false;
-      if (v == "auto")
-        o->request.defaultLights = DefaultLightsMode::Auto;
-      else if (v == "on")
-        o->request.defaultLights = DefaultLightsMode::On;
-      else if (v == "off")
-        o->request.defaultLights = DefaultLightsMode::Off;
-      else
+      if (!ParseDefaultLights(v, &o->request.defaultLights))
         return args.Fail("--default-lights expects auto, on or off, got '" + v + "'");
     } else if (a == "--supersample") {
       if (!args.IntValue(&o->request.supersample, 1, 16)) return false;
@@ -214,21 +209,13 @@ bool ParseRenderArgs(int argc, char** argv, RenderOptions* o, const char* comman
       std::string v;
       if (!args.Value(&v)) return false;
       o->edgeMethodGiven = true;
-      if (v == "exact")
-        o->request.edgeMethod = EdgeFieldMethod::Exact;
-      else if (v == "sparse")
-        o->request.edgeMethod = EdgeFieldMethod::Sparse;
-      else
+      if (!ParseEdgeFieldMethod(v, &o->request.edgeMethod))
         return args.Fail("--edge-method expects exact or sparse, got '" + v + "'");
     } else if (a == "--precision") {
       std::string v;
       if (!args.Value(&v)) return false;
       o->precisionGiven = true;
-      if (v == "float")
-        o->request.precision = ColorPrecision::Float32;
-      else if (v == "half")
-        o->request.precision = ColorPrecision::Float16;
-      else
+      if (!ParseColorPrecision(v, &o->request.precision))
         return args.Fail("--precision expects float or half, got '" + v + "'");
     } else if (a == "--quality") {
       if (!args.Value(&o->quality)) return false;

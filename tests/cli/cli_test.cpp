@@ -282,12 +282,15 @@ TEST_F(Cli, LightOnlyFramesAreRelitUnlessAskedNotTo) {
     nlohmann::json stats = nlohmann::json::parse(in, nullptr, false);
     ASSERT_FALSE(stats.is_discarded());
     ASSERT_EQ(stats["frames"].size(), 3u);
+    // The demo's ink lines are drawn on relit frames too (docs/lines.md).
     for (int f = 0; f < 3; ++f) {
-      const std::string pass = relight && f > 0 ? "relight" : "shade";
-      EXPECT_EQ(stats["frames"][f]["passes"], nlohmann::json::array({pass})) << f;
+      const nlohmann::json passes = relight && f > 0
+                                        ? nlohmann::json::array({"relight", "lines"})
+                                        : nlohmann::json::array({"gbuffer", "shade", "lines"});
+      EXPECT_EQ(stats["frames"][f]["passes"], passes) << f;
       EXPECT_NE(r.output.find("frame " + std::to_string(f + 1) + ": "), std::string::npos);
     }
-    EXPECT_EQ(r.output.find("(relight)") == std::string::npos, !relight) << r.output;
+    EXPECT_EQ(r.output.find("(relight,lines)") == std::string::npos, !relight) << r.output;
   }
 }
 

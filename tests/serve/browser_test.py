@@ -97,6 +97,27 @@ class DemoTest(ServeTestCase):
         wait_until_idle(self.driver)
         self.assertTrue(pixels(self.driver)[2] == before[2], "undo did not restore the image")
 
+    def test_the_outline_checkbox_turns_the_ink_off_and_undo_brings_it_back(self):
+        before = pixels(self.driver)
+        self.driver.find_element(By.CSS_SELECTOR, "#prims li[data-path='/Demo/Creature/Geom/Head']").click()
+        box = wait_for(self.driver, "document.querySelector("
+                       "\"input[type=checkbox][data-input='inputs:lines:outline']\")")
+        self.assertTrue(box.is_selected(), "the demo's skin is outlined")
+        n = frames(self.driver)
+        box.click()  # a real click on the checkbox
+        wait_for_new_frame(self.driver, n)
+        wait_until_idle(self.driver)
+        plain = pixels(self.driver)
+        # The outline lies over the white background: without it, more background pixels.
+        background = before[2][0:3]
+        count = lambda data: sum(1 for i in range(0, len(data), 4) if data[i:i + 3] == background)
+        self.assertGreater(count(plain[2]), count(before[2]) + 500, "the outline is still drawn")
+        n = frames(self.driver)
+        self.click("undo")
+        wait_for_new_frame(self.driver, n)
+        wait_until_idle(self.driver)
+        self.assertTrue(pixels(self.driver)[2] == before[2], "undo did not restore the ink")
+
     def test_malformed_messages_and_path_traversal_are_refused(self):
         replies = self.driver.execute_async_script("""
             const done = arguments[arguments.length - 1];

@@ -94,6 +94,7 @@ int RunBenchAccuracy(int argc, char** argv) {
                                                   {"straight keys", SweepKeyOffsetsStraight},
                                                   {"edge keys", SweepKeyOffsetsEdge},
                                                   {"texture filter", SweepTextureFilter},
+                                                  {"ink lines", SweepLines},
                                                   {"brush constraints", SweepBrushConstraints}};
   for (const auto& [name, sweep] : sweeps) {
     std::fprintf(stderr, "bench accuracy: %s ...\n", name);

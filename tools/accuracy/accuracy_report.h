@@ -40,6 +40,7 @@ class AccuracyScene {
                double* medianPhaseMs = nullptr);
   RenderIndex& index() { return session_->index(); }
   SceneDelegate& sceneDelegate() { return session_->sceneDelegate(); }
+  void SetTime(double time) { time_ = time; }  // the frame later renders are of
 
  private:
   std::unique_ptr<RenderSession> session_;
@@ -87,6 +88,8 @@ bool SweepKeyOffsetsEdge(RenderDelegate& delegate, const AccuracyOptions& option
                          std::string* error);
 bool SweepTextureFilter(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                         std::string* error);
+bool SweepLines(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
+                std::string* error);
 bool SweepBrushConstraints(RenderDelegate& delegate, const AccuracyOptions& options,
                            KnobTable* table, std::string* error);
 

@@ -5,7 +5,10 @@
 //   uploads, program compiles, the surface capture) against the next frame, in which only the
 //   key light moved (relit; target: ratio ≥ 3);
 // - DemoCelVsLambert: the steady frame with full cel shading against a bare Lambert shader
-//   over the same geometry (target: cel ≤ 1.3× Lambert).
+//   over the same geometry (target: cel ≤ 1.3× Lambert), both without the demo's ink lines;
+// - DemoLinesVsNone: the demo's steady frame with its ink lines against the same frame with
+//   them turned off (targets: the line pass ≤ 0.5× the shading pass, the frame with lines
+//   ≤ 1.25× the frame without).
 // HDS_BENCH_STAGE overrides the stage, HDS_BENCH_LIGHTING_STAGE the light-only sequence,
 // HDS_BENCH_RES (e.g. 960x540) the resolution.
 #include <benchmark/benchmark.h>
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "delegate/render_session.h"
@@ -75,6 +79,19 @@ struct Frame {
   }
 };
 
+// Turns every material's ink lines off (a session edit: inputs:lines:width = 0 on its surface
+// shader), so that a case measures the shading alone. The index must have been synced.
+void TurnLinesOff(RenderSession& session) {
+  for (const auto& [path, material] : session.index().materials()) {
+    if (!material->usesLines()) continue;
+    std::optional<MaterialNetwork> network = session.sceneDelegate().GetMaterialResource(path);
+    std::string error;
+    if (!network || !session.SetValue(network->surfaceShader, "inputs:lines:width",
+                                      Value::Numbers("float", {0.0}, false), &error))
+      std::fprintf(stderr, "cannot turn the lines of %s off: %s\n", path.c_str(), error.c_str());
+  }
+}
+
 RenderRequest Request(bool lambert) {
   RenderRequest r;
   r.resolution = BenchResolution();
@@ -90,6 +107,8 @@ void DemoCelVsLambert(benchmark::State& state) {
   if (!scene.Ok(state)) return;
   Frame frame(scene.stage, *scene.renderDelegate);
   const double start = scene.stage->timeRange().startTimeCode;
+  frame.Render(start, Request(false));
+  TurnLinesOff(frame.session);
   frame.Render(start, Request(false));
   frame.Render(start, Request(true));
   std::vector<double> celPass, lambertPass, celFrame, lambertFrame, celCpu, lambertCpu;
@@ -140,7 +159,7 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
     firstPrep.push_back(stats.PhaseMs("sync") + stats.PhaseMs("upload"));
     cpuStart = ProcessCpuMs();
     frame.Render(start + 1.0, Request(false), &stats);
-    if (stats.passes != std::vector<std::string>{"relight"})
+    if (stats.passes.empty() || stats.passes.front() != "relight")
       return state.SkipWithError("the light-only frame was not relit");
     lightOnlyCpu.push_back(ProcessCpuMs() - cpuStart);
     lightOnly.push_back(stats.TotalMs());
@@ -157,6 +176,43 @@ void DemoFirstVsLightOnly(benchmark::State& state) {
   state.counters["light_only_sync_upload_ms"] = Median(lightOnlyPrep);
 }
 
+// Two sessions on two copies of the stage (a session edit changes its stage), one with the
+// lines turned off, rendered alternately.
+void DemoLinesVsNone(benchmark::State& state) {
+  BenchScene& scene = BenchScene::Demo();
+  if (!scene.Ok(state)) return;
+  Diagnostics diag;
+  std::shared_ptr<Stage> plainStage = Stage::Open(StagePath("HDS_BENCH_STAGE", "demo.usda"), diag);
+  if (!plainStage) return state.SkipWithError("cannot open the stage a second time");
+  Frame inked(scene.stage, *scene.renderDelegate), plain(plainStage, *scene.renderDelegate);
+  const double start = scene.stage->timeRange().startTimeCode;
+  FrameStats stats;
+  inked.Render(start, Request(false), &stats);
+  if (std::find(stats.passes.begin(), stats.passes.end(), "lines") == stats.passes.end())
+    return state.SkipWithError("the stage draws no ink lines");
+  plain.Render(start, Request(false));
+  TurnLinesOff(plain.session);
+  std::vector<double> linePass, shadePass, gbufferPass, inkedFrame, plainFrame, ratio;
+  for (auto _ : state) {
+    inked.Render(start, Request(false), &stats);
+    linePass.push_back(stats.PhaseMs("lines"));
+    shadePass.push_back(stats.PhaseMs("shade"));
+    gbufferPass.push_back(stats.PhaseMs("gbuffer"));
+    inkedFrame.push_back(stats.TotalMs());
+    ratio.push_back(stats.PhaseMs("lines") / std::max(1e-9, stats.PhaseMs("shade")));
+    plain.Render(start, Request(false), &stats);
+    plainFrame.push_back(stats.TotalMs());
+  }
+  state.counters["line_pass_ms"] = Median(linePass);
+  state.counters["shade_pass_ms"] = Median(shadePass);
+  state.counters["gbuffer_ms"] = Median(gbufferPass);
+  state.counters["line_to_shade"] = Median(ratio);
+  state.counters["frame_lines_ms"] = Median(inkedFrame);
+  state.counters["frame_plain_ms"] = Median(plainFrame);
+  state.counters["frame_ratio"] = Median(inkedFrame) / std::max(1e-9, Median(plainFrame));
+}
+
+BENCHMARK(DemoLinesVsNone)->Unit(benchmark::kMillisecond)->Iterations(9);
 BENCHMARK(DemoFirstVsLightOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(DemoCelVsLambert)->Unit(benchmark::kMillisecond)->Iterations(15);
 

@@ -245,7 +245,8 @@ function showPicked(m) {
 }
 
 // One control per input, by its type: numbers as number fields (a range slider for a lone
-// float), colours as colour pickers (the value is linear, the picker sRGB), text as text.
+// float), a lone bool as a checkbox (the line types), colours as colour pickers (the value is
+// linear, the picker sRGB), text as text.
 function control(shaderPath, input) {
   const div = document.createElement('div');
   div.className = 'input';
@@ -270,6 +271,13 @@ function control(shaderPath, input) {
       picker.onchange = () => gesture++;
       div.append(picker);
     });
+  } else if (v.numbers && base === 'bool' && !v.array) {
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.checked = v.numbers[0] !== 0;
+    box.dataset.input = input.name;
+    box.onchange = () => set({ numbers: [box.checked ? 1 : 0] });
+    div.append(box);
   } else if (v.numbers) {
     const numbers = v.numbers.slice();
     numbers.forEach((n, k) => {

@@ -78,10 +78,17 @@ void PlanPasses(const RenderIndex& index, const RenderRequest& request, FramePla
   // The capture holds one surface per pixel: a blended one over another is not relit.
   frame->relightable = request.relight && !request.bareLambert && !request.edgeFieldReference &&
                        allToon && !frame->transparent;
-  frame->captureKey = {frame->internalWidth,       frame->internalHeight, frame->AovTargets(),
-                       request.precision,          request.edgeMethod,    request.edgeSamples,
-                       frame->viewProjection,      frame->viewRotation,   frame->eye,
-                       frame->camera.orthographic, index.surfaceVersion(),
+  frame->captureKey = {frame->internalWidth,
+                       frame->internalHeight,
+                       frame->AovTargets(),
+                       request.precision,
+                       request.edgeMethod,
+                       request.edgeSamples,
+                       frame->viewProjection,
+                       frame->viewRotation,
+                       frame->eye,
+                       frame->camera.orthographic,
+                       index.surfaceVersion(),
                        (frame->lines ? 1 : 0) | (frame->aovLines ? 2 : 0)};
 }
 

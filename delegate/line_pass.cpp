@@ -21,8 +21,7 @@ struct ScissorTo {
 
 }  // namespace
 
-bool LinePass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format,
-                      std::string* error) {
+bool LinePass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error) {
   if (fb.IsValid() && fb.Width() == width && fb.Height() == height && fb.ColorFormat(0) == format)
     return true;
   return fb.Create(width, height, {format}, false, error);
@@ -46,7 +45,8 @@ void LinePass::UploadStyles(const std::vector<sl::LineStyle>& styles) {
   std::vector<glm::vec4> column(kLineStyleTexels);
   for (size_t slot = 0; slot < styles.size(); ++slot) {
     PackLineStyle(styles[slot], column.data());
-    for (int row = 0; row < kLineStyleTexels; ++row) texels[row * styles.size() + slot] = column[row];
+    for (int row = 0; row < kLineStyleTexels; ++row)
+      texels[row * styles.size() + slot] = column[row];
   }
   glBindTexture(GL_TEXTURE_2D, styles_.ColorTexture(0));
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(styles.size()), kLineStyleTexels, GL_RGBA,
@@ -74,11 +74,11 @@ bool LinePass::Run(ShaderCache& shaders, const ImagePass& image, const GlFramebu
   const GlProgram* candidates = shaders.Get(vertex, "pass_line_candidates.frag.glsl", {}, error);
   const GlProgram* seeds = shaders.Get(vertex, "pass_line_seeds.frag.glsl", {}, error);
   const GlProgram* tiles = shaders.Get(vertex, "pass_line_tiles.frag.glsl", {}, error);
-  const GlProgram* mark = shaders.Get(vertex, "pass_line_tiles.frag.glsl", {"HDS_LINE_MARK"}, error);
-  const GlProgram* lines =
-      shaders.Get(vertex, "pass_lines.frag.glsl",
-                  aov ? std::vector<std::string>{"HDS_LINES_AOV"} : std::vector<std::string>{},
-                  error);
+  const GlProgram* mark =
+      shaders.Get(vertex, "pass_line_tiles.frag.glsl", {"HDS_LINE_MARK"}, error);
+  const GlProgram* lines = shaders.Get(
+      vertex, "pass_lines.frag.glsl",
+      aov ? std::vector<std::string>{"HDS_LINES_AOV"} : std::vector<std::string>{}, error);
   // Compiled on every frame, so that a relit frame compiles nothing.
   const GlProgram* clear = shaders.Get(vertex, "pass_clear_color.frag.glsl", {}, error);
   if (!candidates || !seeds || !tiles || !mark || !lines || !clear) return false;

@@ -1,11 +1,12 @@
 #pragma once
 // Ink lines (docs/lines.md): from the g-buffer's depth, normal, material and prim ids, the lines
 // every material draws (outlines, creases, material, object and intersection lines), drawn over
-// the shaded colour, anti-aliased at one sample per pixel. Two fullscreen steps inside the
-// rectangle the line materials can reach: the seeds (each pixel's right and top pixel edge: the
-// line on it, if any, and its owner's width) and the lines (each pixel takes the seed edge that
-// covers it most). Each step shades only where it can find something (a stencil: see Run).
-// Runs only when a drawn material has lines.
+// the shaded colour, anti-aliased at one sample per pixel. Fullscreen steps inside the rectangle
+// the line materials can reach: candidates (pixels that may have a line on an edge), seeds (each
+// candidate's right and top pixel edge: the line on it, if any, and its owner's width), tiles (a
+// seed within reach) and lines (each pixel takes the seed edge that covers it most). Each step
+// shades only where it can find something, selected by the stencil (see Run). Runs only when a
+// drawn material has lines.
 
 #include <glm/glm.hpp>
 #include <string>
@@ -30,8 +31,8 @@ struct LinePassInputs {
   std::vector<sl::ShadingLight> lights;  // eye-relative
   float widestLine = 0.0f;               // pixels at the target's resolution
   float creaseCos = -2.0f;  // the largest cos(creaseAngle) of the styles drawing creases
-  PixelRect rect;                        // the pixels lines can cover (window coordinates)
-  int linesLocation = -1;                // the target's lines AOV attachment, -1: none
+  PixelRect rect;           // the pixels lines can cover (window coordinates)
+  int linesLocation = -1;   // the target's lines AOV attachment, -1: none
   // A relit frame: the target's background (stencil 0) still holds the last frame's ink.
   bool relit = false;
 };
@@ -52,8 +53,8 @@ class LinePass {
   // The steps' target: seeds (RGBA16F: right edge code and width, top edge code and width), the
   // colour with the ink, the lines AOV; its stencil selects the pixels each step shades.
   GlFramebuffer work_;
-  GlFramebuffer tiles_;        // R8: a line reaches the tile
-  GlFramebuffer styles_;       // RGBA32F kLineStyleTexels × slots (a texture, never drawn)
+  GlFramebuffer tiles_;   // R8: a line reaches the tile
+  GlFramebuffer styles_;  // RGBA32F kLineStyleTexels × slots (a texture, never drawn)
   PixelRect lastRect_;
 };
 

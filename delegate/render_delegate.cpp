@@ -225,7 +225,8 @@ const GpuTexture* RenderDelegate::TextureFor(const std::string& path, TextureRol
 bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePlan& frame,
                                         Diagnostics& diag, FrameStats& stats, std::string* error) {
   // Lines tell prims apart too: the material target holds the prim ids beside the material's.
-  const std::vector<GLenum> formats = {GL_RGBA32F, frame.lines ? GLenum(GL_RG32F) : GLenum(GL_R32F)};
+  const std::vector<GLenum> formats = {GL_RGBA32F,
+                                       frame.lines ? GLenum(GL_RG32F) : GLenum(GL_R32F)};
   if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight, formats, true,
                     error))
     return false;
@@ -568,7 +569,8 @@ bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
     ImagePass::BindTexture(*program, "uId", 3, shadeTarget_.ColorTexture(3));
   }
   if (frame.aovLines)
-    ImagePass::BindTexture(*program, "uLines", 4, shadeTarget_.ColorTexture(LinesAttachment(shadeTarget_)));
+    ImagePass::BindTexture(*program, "uLines", 4,
+                           shadeTarget_.ColorTexture(LinesAttachment(shadeTarget_)));
   program->SetUniform("uFactor", frame.factor);
   resolveTarget_.DrawOnly(std::vector<bool>(resolveTarget_.ColorCount(), true));
   image_->Run(*program, resolveTarget_);
@@ -613,7 +615,8 @@ bool RenderDelegate::ReadBack(const FramePlan& frame, RenderResult* result, std:
     result->id.clear();
   }
   if (frame.aovLines) {
-    if (!source.ReadPixels(LinesAttachment(source), GL_RG, GL_FLOAT, &result->lines, error)) return false;
+    if (!source.ReadPixels(LinesAttachment(source), GL_RG, GL_FLOAT, &result->lines, error))
+      return false;
   } else {
     result->lines.clear();
   }

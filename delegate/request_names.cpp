@@ -30,7 +30,9 @@ bool ParseColorPrecision(const std::string& name, ColorPrecision* precision) {
 
 bool ParseDefaultLights(const std::string& name, DefaultLightsMode* mode) {
   static const std::pair<const char*, DefaultLightsMode> kNames[] = {
-      {"auto", DefaultLightsMode::Auto}, {"on", DefaultLightsMode::On}, {"off", DefaultLightsMode::Off}};
+      {"auto", DefaultLightsMode::Auto},
+      {"on", DefaultLightsMode::On},
+      {"off", DefaultLightsMode::Off}};
   return Find(kNames, name, mode);
 }
 

@@ -9,7 +9,7 @@
 
 namespace hds {
 
-bool ParseEdgeFieldMethod(const std::string& name, EdgeFieldMethod* method);  // exact, sparse
+bool ParseEdgeFieldMethod(const std::string& name, EdgeFieldMethod* method);   // exact, sparse
 bool ParseColorPrecision(const std::string& name, ColorPrecision* precision);  // float, half
 bool ParseDefaultLights(const std::string& name, DefaultLightsMode* mode);     // auto, on, off
 

@@ -10,15 +10,16 @@
 namespace hds {
 namespace {
 
-constexpr const char* kTypeInputs[] = {"", "lines:outline", "lines:crease", "lines:material",
-                                       "lines:object", "lines:intersection"};
+constexpr const char* kTypeInputs[] = {
+    "", "lines:outline", "lines:crease", "lines:material", "lines:object", "lines:intersection"};
 
 sl::LineCurve ReadCurve(const ShaderNode& node, const std::string& name, Diagnostics& diag) {
   std::vector<glm::vec2> points = Float2Array(node, name, {});
   const size_t authored = points.size();
-  points.erase(std::remove_if(points.begin(), points.end(),
-                              [](glm::vec2 p) { return !std::isfinite(p.x) || !std::isfinite(p.y); }),
-               points.end());
+  points.erase(
+      std::remove_if(points.begin(), points.end(),
+                     [](glm::vec2 p) { return !std::isfinite(p.x) || !std::isfinite(p.y); }),
+      points.end());
   if (points.size() != authored)
     diag.Warning(Where(node), "inputs:" + name + " holds a non-finite point; it is dropped");
   if (points.size() > 3) {

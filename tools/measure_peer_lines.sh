@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Ink lines against Blender 3.4 EEVEE + Freestyle on the peer scene (../shared/peers/), side by
 # side in one run: Suzanne at subdivision level L, 1280x720, outlines (silhouette, border) and
-# creases at Freestyle's crease angle 134° (ours: creaseAngle 46°), 2 px lines. Blender renders
-# 16 samples; ours renders --supersample 4 (the peer figures' match) and 1 (the lines are
-# anti-aliased at one sample). Rounds alternate the renderers; prints each one's median s/frame
-# over frames 2..N.
+# creases at Freestyle's crease angle 134° (ours: creaseAngle 46°), 2 px lines; and each without
+# lines. Blender renders 16 samples; ours renders --supersample 4 (the peer figures' match) and 1
+# (the lines are anti-aliased at one sample). Rounds alternate the renderers; prints each one's
+# median s/frame over frames 2..N.
 # Usage: tools/measure_peer_lines.sh HDSTYLIZED PEERS_DIR [LEVEL] [FRAMES] [ROUNDS]
 # (needs Debian's blender; PEERS_DIR is ../shared/peers)
 set -euo pipefail
@@ -39,16 +39,21 @@ over "toon_scene_L$level"
 USDA
 median() { /usr/bin/python3 -c "import sys,statistics; print(f'{statistics.median(float(x) for x in sys.argv[1:]):.3f}')" "$@"; }
 for round in $(seq "$rounds"); do
-  (cd "$peers" && env -u DISPLAY blender -b --factory-startup --python toon_scene.py -- \
-     --engine EEVEE --subdiv "$level" --res 1280x720 --frames "$frames" --samples 16 --freestyle \
-     --line-thickness 2 --outdir "$out" --prefix eevee_ --json "$out/eevee.json" >"$out/eevee.log" 2>&1)
-  t=$(/usr/bin/python3 -c "import json,sys; v=[f['render_s'] for f in json.load(open(sys.argv[1]))['frames']]; print(' '.join(map(str, v[1:])))" "$out/eevee.json")
-  echo "round $round EEVEE+Freestyle L$level s/frame median(2..$frames): $(median $t)"
+  for lines in --freestyle ""; do
+    (cd "$peers" && env -u DISPLAY blender -b --factory-startup --python toon_scene.py -- \
+       --engine EEVEE --subdiv "$level" --res 1280x720 --frames "$frames" --samples 16 $lines \
+       --line-thickness 2 --outdir "$out" --prefix eevee_ --json "$out/eevee.json" >"$out/eevee.log" 2>&1)
+    t=$(/usr/bin/python3 -c "import json,sys; v=[f['render_s'] for f in json.load(open(sys.argv[1]))['frames']]; print(' '.join(map(str, v[1:])))" "$out/eevee.json")
+    echo "round $round EEVEE ${lines:-(no lines)} L$level s/frame median(2..$frames): $(median $t)"
+  done
   for ss in 4 1; do
-    "$hd" render "$stage" -o "$out/ours_x$ss.####.png" --res 1280x720 --supersample $ss \
-      --frames "1-$frames" --camera "/toon_scene_L$level/Camera/Camera" --stats "$out/ours.json" >"$out/ours.log" 2>&1
-    t=$(/usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['frames']; print(' '.join(str(sum(x['ms'].values())/1000) for x in f[1:]))" "$out/ours.json")
-    l=$(/usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['frames']; print(' '.join(str(x['ms'].get('lines',0)/1000) for x in f[1:]))" "$out/ours.json")
-    echo "round $round ours lines --supersample $ss L$level s/frame median(2..$frames): $(median $t) (line pass $(median $l))"
+    for input in "$stage" "$peers/ours/toon_scene_L$level.usda"; do
+      "$hd" render "$input" -o "$out/ours_x$ss.####.png" --res 1280x720 --supersample $ss \
+        --frames "1-$frames" --camera "/toon_scene_L$level/Camera/Camera" --stats "$out/ours.json" >"$out/ours.log" 2>&1
+      t=$(/usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['frames']; print(' '.join(str(sum(x['ms'].values())/1000) for x in f[1:]))" "$out/ours.json")
+      l=$(/usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['frames']; print(' '.join(str(x['ms'].get('lines',0)/1000) for x in f[1:]))" "$out/ours.json")
+      [ "$input" = "$stage" ] && what="lines" || what="no lines"
+      echo "round $round ours $what --supersample $ss L$level s/frame median(2..$frames): $(median $t) (line pass $(median $l))"
+    done
   done
 done

@@ -88,12 +88,13 @@ RenderedFrame RenderStage(const std::string& usda, const RenderRequest& request,
 // A unit square facing the camera in a 2-unit wide orthographic view: its left edge is at a
 // quarter of the image width.
 std::string OutlinedSquare(float width) {
-  return Stage(LineMaterial("Ink", "    bool inputs:lines:outline = 1\n"
-                                   "    float inputs:lines:width = " +
-                                       std::to_string(width) + "\n"),
-               Quad("Square", "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)",
-                    "Ink"),
-               OrthoCamera(2.0));
+  return Stage(
+      LineMaterial("Ink",
+                   "    bool inputs:lines:outline = 1\n"
+                   "    float inputs:lines:width = " +
+                       std::to_string(width) + "\n"),
+      Quad("Square", "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)", "Ink"),
+      OrthoCamera(2.0));
 }
 
 TEST(Lines, OutlineIsTheRequestedWidthAtEveryResolutionAndUnderSupersampling) {
@@ -122,8 +123,9 @@ TEST(Lines, OutlineIsTheRequestedWidthAtEveryResolutionAndUnderSupersampling) {
 
 TEST(Lines, AKeyFramedWidthChangesOverTime) {
   const std::string usda =
-      Stage(LineMaterial("Ink", "    bool inputs:lines:outline = 1\n"
-                                "    float inputs:lines:width.timeSamples = {1: 6, 12: 12}\n"),
+      Stage(LineMaterial("Ink",
+                         "    bool inputs:lines:outline = 1\n"
+                         "    float inputs:lines:width.timeSamples = {1: 6, 12: 12}\n"),
             Quad("Square", "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)", "Ink"),
             OrthoCamera(2.0));
   Diagnostics diag;
@@ -141,10 +143,11 @@ TEST(Lines, AKeyFramedWidthChangesOverTime) {
 
 TEST(Lines, InkIsCompositedIntoColourWithItsOpacity) {
   const std::string usda =
-      Stage(LineMaterial("Ink", "    bool inputs:lines:outline = 1\n"
-                                "    float inputs:lines:width = 12\n"
-                                "    color3f inputs:lines:color = (1, 0, 0)\n"
-                                "    float inputs:lines:opacity = 0.5\n"),
+      Stage(LineMaterial("Ink",
+                         "    bool inputs:lines:outline = 1\n"
+                         "    float inputs:lines:width = 12\n"
+                         "    color3f inputs:lines:color = (1, 0, 0)\n"
+                         "    float inputs:lines:opacity = 0.5\n"),
             Quad("Square", "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)", "Ink"),
             OrthoCamera(2.0));
   RenderedFrame f = RenderStage(usda, Request(360, 360));
@@ -174,10 +177,11 @@ TEST(Lines, NoLineAlongTheImageBorder) {
 // One mesh of three panels joined along vertical edges: A faces the camera, B bends 30° away
 // from A, C bends back 60° from B. Each panel has its own vertices, so each is flat.
 std::string FoldedStrip(float creaseAngle) {
-  const std::string looks = LineMaterial(
-      "Ink", "    bool inputs:lines:crease = 1\n    float inputs:lines:width = 8\n"
-             "    float inputs:lines:creaseAngle = " +
-                 std::to_string(creaseAngle) + "\n");
+  const std::string looks =
+      LineMaterial("Ink",
+                   "    bool inputs:lines:crease = 1\n    float inputs:lines:width = 8\n"
+                   "    float inputs:lines:creaseAngle = " +
+                       std::to_string(creaseAngle) + "\n");
   const std::string a = "(-1.5, -0.6, 0), (-0.5, -0.6, 0), (-0.5, 0.6, 0), (-1.5, 0.6, 0), ";
   const std::string b =
       "(-0.5, -0.6, 0), (0.366025, -0.6, 0.5), (0.366025, 0.6, 0.5), (-0.5, 0.6, 0), ";
@@ -236,7 +240,8 @@ TEST(Lines, AMaterialBoundaryOnOneMeshIsDrawnByASideThatAsksForIt) {
   {
     RenderedFrame f = RenderStage(TwoMaterialPlane("", on), Request(size, size));
     EXPECT_GT(TypePixels(f.result, 3, middle - 4, middle + 4), 100);
-    EXPECT_EQ(TypePixels(f.result, 3, 0, middle - 4) + TypePixels(f.result, 3, middle + 4, size), 0);
+    EXPECT_EQ(TypePixels(f.result, 3, 0, middle - 4) + TypePixels(f.result, 3, middle + 4, size),
+              0);
     EXPECT_NEAR(RowWidth(f.result, middle, middle - 8, middle + 8), 8.0f * size / 1080.0f, 0.5f);
   }
   {
@@ -251,11 +256,13 @@ TEST(Lines, AMaterialBoundaryOnOneMeshIsDrawnByASideThatAsksForIt) {
 // front changes. Or, `touching`: two coplanar squares side by side.
 std::string TwoPrims(bool crossing, const std::string& lines) {
   const std::string body =
-      crossing ? Quad("P", "(-1, -0.6, -0.57735), (1, -0.6, 0.57735), (1, 0.6, 0.57735), "
-                           "(-1, 0.6, -0.57735)",
+      crossing ? Quad("P",
+                      "(-1, -0.6, -0.57735), (1, -0.6, 0.57735), (1, 0.6, 0.57735), "
+                      "(-1, 0.6, -0.57735)",
                       "Ink") +
-                     Quad("Q", "(-1, -0.6, 0.57735), (1, -0.6, -0.57735), (1, 0.6, -0.57735), "
-                               "(-1, 0.6, 0.57735)",
+                     Quad("Q",
+                          "(-1, -0.6, 0.57735), (1, -0.6, -0.57735), (1, 0.6, -0.57735), "
+                          "(-1, 0.6, 0.57735)",
                           "Ink")
                : Quad("P", "(-1, -0.6, 0), (0, -0.6, 0), (0, 0.6, 0), (-1, 0.6, 0)", "Ink") +
                      Quad("Q", "(0, -0.6, 0), (1, -0.6, 0), (1, 0.6, 0), (0, 0.6, 0)", "Ink");
@@ -272,7 +279,8 @@ TEST(Lines, IntersectionsFollowTheCrossingAndTouchingPrimsDrawObjectLines) {
     RenderedFrame f = RenderStage(TwoPrims(true, both), Request(size, size));
     EXPECT_GT(TypePixels(f.result, 5, middle - 4, middle + 4), 100);
     EXPECT_EQ(TypePixels(f.result, 4, 0, size), 0);
-    EXPECT_EQ(TypePixels(f.result, 5, 0, middle - 4) + TypePixels(f.result, 5, middle + 4, size), 0);
+    EXPECT_EQ(TypePixels(f.result, 5, 0, middle - 4) + TypePixels(f.result, 5, middle + 4, size),
+              0);
   }
   {
     RenderedFrame f = RenderStage(TwoPrims(false, both), Request(size, size));
@@ -280,8 +288,8 @@ TEST(Lines, IntersectionsFollowTheCrossingAndTouchingPrimsDrawObjectLines) {
     EXPECT_EQ(TypePixels(f.result, 5, 0, size), 0);
   }
   {  // Each type only when asked for.
-    RenderedFrame f =
-        RenderStage(TwoPrims(false, "    bool inputs:lines:intersection = 1\n"), Request(size, size));
+    RenderedFrame f = RenderStage(TwoPrims(false, "    bool inputs:lines:intersection = 1\n"),
+                                  Request(size, size));
     EXPECT_EQ(TypePixels(f.result, 4, 0, size), 0);
   }
 }
@@ -293,9 +301,10 @@ TEST(Lines, WidthByDepthThinsFarLines) {
       "  float verticalAperture = 36\n  float2 clippingRange = (0.1, 100)\n"
       "  double3 xformOp:translate = (0, 0, 5)\n"
       "  uniform token[] xformOpOrder = [\"xformOp:translate\"]\n}\n";
-  const std::string looks = LineMaterial(
-      "Ink", "    bool inputs:lines:outline = 1\n    float inputs:lines:width = 12\n"
-             "    float2[] inputs:lines:widthByDepth = [(5, 1), (10, 0.5)]\n");
+  const std::string looks =
+      LineMaterial("Ink",
+                   "    bool inputs:lines:outline = 1\n    float inputs:lines:width = 12\n"
+                   "    float2[] inputs:lines:widthByDepth = [(5, 1), (10, 0.5)]\n");
   const std::string body =
       Quad("Near", "(-2, -0.5, 0), (-1, -0.5, 0), (-1, 0.5, 0), (-2, 0.5, 0)", "Ink") +
       Quad("Far", "(1, -1, -5), (3, -1, -5), (3, 1, -5), (1, 1, -5)", "Ink");
@@ -314,11 +323,12 @@ TEST(Lines, WidthByDepthThinsFarLines) {
 
 TEST(Lines, WidthByLightThickensLinesInShadow) {
   // A sphere lit from +X: its left silhouette is in shadow (L·N = -1), its right one lit (1).
-  const std::string looks = LineMaterial(
-      "Ink", "    bool inputs:lines:outline = 1\n    float inputs:lines:width = 12\n"
-             "    float2[] inputs:lines:widthByLight = [(-1, 2), (1, 0.5)]\n");
-  const std::string sphere = UvSphereMesh("Ball", 96, 48, 0.8,
-                                          "  rel material:binding = </World/Looks/Ink>\n");
+  const std::string looks =
+      LineMaterial("Ink",
+                   "    bool inputs:lines:outline = 1\n    float inputs:lines:width = 12\n"
+                   "    float2[] inputs:lines:widthByLight = [(-1, 2), (1, 0.5)]\n");
+  const std::string sphere =
+      UvSphereMesh("Ball", 96, 48, 0.8, "  rel material:binding = </World/Looks/Ink>\n");
   const std::string sun =
       "  float3 xformOp:rotateXYZ = (0, 90, 0)\n"
       "  uniform token[] xformOpOrder = [\"xformOp:rotateXYZ\"]\n";
@@ -333,8 +343,9 @@ TEST(Lines, WidthByLightThickensLinesInShadow) {
 
 TEST(Lines, AStageWithoutLinesRunsNoLinePass) {
   const std::string plain = Stage(TwoToneMaterial("Ink"),
-                                  Quad("Square", "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), "
-                                                 "(-0.5, 0.5, 0)",
+                                  Quad("Square",
+                                       "(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), "
+                                       "(-0.5, 0.5, 0)",
                                        "Ink"),
                                   OrthoCamera(2.0));
   RenderRequest request = Request(64, 64);
@@ -358,13 +369,14 @@ std::string TurningCube(double degreesPerFrame) {
   for (int f = 0; f < 6; ++f)
     for (int v = 0; v < 4; ++v) {
       points += (points.empty() ? "(" : ", (") + std::to_string(0.5 * faces[f][v][0]) + ", " +
-                std::to_string(0.5 * faces[f][v][1]) + ", " +
-                std::to_string(0.5 * faces[f][v][2]) + ")";
+                std::to_string(0.5 * faces[f][v][1]) + ", " + std::to_string(0.5 * faces[f][v][2]) +
+                ")";
       indices += (indices.empty() ? "" : ", ") + std::to_string(4 * f + v);
     }
-  const std::string looks = LineMaterial(
-      "Ink", "    bool inputs:lines:outline = 1\n    bool inputs:lines:crease = 1\n"
-             "    float inputs:lines:width = 11.25\n");
+  const std::string looks =
+      LineMaterial("Ink",
+                   "    bool inputs:lines:outline = 1\n    bool inputs:lines:crease = 1\n"
+                   "    float inputs:lines:width = 11.25\n");
   const std::string body =
       "def Mesh \"Cube\" {\n  point3f[] points = [" + points +
       "]\n  int[] faceVertexCounts = [4, 4, 4, 4, 4, 4]\n  int[] faceVertexIndices = [" + indices +

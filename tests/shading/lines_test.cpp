@@ -56,8 +56,8 @@ TEST(LineFormulas, RelationsOfNeighbouringSamples) {
   EXPECT_EQ(r.type, sl::HDS_LINE_OUTLINE);
   EXPECT_TRUE(r.nearB);
   // A steep plane: depth grows fast across pixels but the plane continues, so no outline.
-  r = sl::hdsLineRelation(At(5.0f), At(5.5f), At(1.0f / (2.0f / 5.5f - 1.0f / 5.0f)),
-                          At(20.0f), ortho);
+  r = sl::hdsLineRelation(At(5.0f), At(5.5f), At(1.0f / (2.0f / 5.5f - 1.0f / 5.0f)), At(20.0f),
+                          ortho);
   EXPECT_EQ(r.type, sl::HDS_LINE_CREASE);  // one surface: the crease angle decides
   EXPECT_NEAR(r.normalCos, 1.0f, 1e-6f);
   // One prim, two materials: a material line. Two prims: object or intersection.

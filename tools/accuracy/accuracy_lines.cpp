@@ -1,7 +1,7 @@
 // Ink lines (docs/lines.md): how close an outline comes to the width asked for, over output
 // resolutions and supersampling, and how steady it stays while an object turns slowly, against
-// the line pass's ms. The stages are written here: a unit square facing an orthographic camera
-// (its left edge a vertical silhouette) and a flat-shaded cube turning 0.3° per frame.
+// the line pass's ms. The stages are written here: a unit square facing an orthographic camera,
+// turned 7° (its left edge a slanted silhouette), and a flat-shaded cube turning 0.3° per frame.
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +15,7 @@ namespace hds {
 namespace {
 
 constexpr float kWidth = 6.0f;  // inputs:lines:width, pixels at 1080 lines
+constexpr double kSlant = 7.0;  // degrees the square is turned
 
 std::string Material() {
   return "    def Scope \"Looks\" {\n      def Material \"Ink\" {\n"
@@ -41,7 +42,10 @@ std::string SquareStage() {
       "      point3f[] points = [(-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0), (-0.5, 0.5, 0)]\n"
       "      int[] faceVertexCounts = [4]\n      int[] faceVertexIndices = [0, 1, 2, 3]\n"
       "      uniform token subdivisionScheme = \"none\"\n"
-      "      rel material:binding = </World/Looks/Ink>\n    }\n");
+      "      float xformOp:rotateZ = " +
+          std::to_string(kSlant) +
+          "\n      uniform token[] xformOpOrder = [\"xformOp:rotateZ\"]\n"
+          "      rel material:binding = </World/Looks/Ink>\n    }\n");
 }
 
 std::string CubeStage() {
@@ -62,20 +66,25 @@ std::string CubeStage() {
     }
   }
   return Stage(
-      "    def Camera \"Cam\" {\n      float focalLength = 35\n      float horizontalAperture = 20\n"
+      "    def Camera \"Cam\" {\n      float focalLength = 35\n      float horizontalAperture = "
+      "20\n"
       "      float verticalAperture = 20\n      double3 xformOp:translate = (0, 0.8, 4)\n"
       "      float xformOp:rotateX = -11\n"
       "      uniform token[] xformOpOrder = [\"xformOp:translate\", \"xformOp:rotateX\"]\n    }\n",
       "    def Mesh \"Cube\" {\n      point3f[] points = [" + points +
-          "]\n      int[] faceVertexCounts = [4, 4, 4, 4, 4, 4]\n      int[] faceVertexIndices = [" +
+          "]\n      int[] faceVertexCounts = [4, 4, 4, 4, 4, 4]\n      int[] faceVertexIndices = "
+          "[" +
           indices +
-          "]\n      uniform token subdivisionScheme = \"none\"\n      uniform bool doubleSided = 1\n"
+          "]\n      uniform token subdivisionScheme = \"none\"\n      uniform bool doubleSided = "
+          "1\n"
           "      float xformOp:rotateY.timeSamples = {1: 20, 8: 22.1}\n"
           "      uniform token[] xformOpOrder = [\"xformOp:rotateY\"]\n"
           "      rel material:binding = </World/Looks/Ink>\n    }\n");
 }
 
-float Coverage(const RenderResult& r, int x, int y) { return r.lines[2 * (size_t(y) * r.width + x)]; }
+float Coverage(const RenderResult& r, int x, int y) {
+  return r.lines[2 * (size_t(y) * r.width + x)];
+}
 
 bool WriteText(const std::filesystem::path& path, const std::string& text, std::string* error) {
   std::ofstream out(path);
@@ -89,8 +98,8 @@ bool WriteText(const std::filesystem::path& path, const std::string& text, std::
 
 bool SweepLines(RenderDelegate& delegate, const AccuracyOptions& options, KnobTable* table,
                 std::string* error) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("hds-accuracy-lines-" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("hds-accuracy-lines-" + std::to_string(getpid()));
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   struct Cleanup {
@@ -110,18 +119,20 @@ bool SweepLines(RenderDelegate& delegate, const AccuracyOptions& options, KnobTa
   table->id = "lines";
   table->title = "Ink lines (outline width and temporal stability)";
   table->stage = "written by tools/accuracy/accuracy_lines.cpp";
-  table->reference = "the requested width (inputs:lines:width × height / 1080) across a vertical "
-                     "silhouette; the previous frame of a slow rotation";
-  table->columns = {"height_px",       "supersample",       "requested_px", "width_mean_abs_px",
+  table->reference =
+      "the requested width (inputs:lines:width × height / 1080) across a "
+      "silhouette slanted 7°; the previous frame of a slow rotation";
+  table->columns = {"height_px",        "supersample",     "requested_px", "width_mean_abs_px",
                     "width_max_abs_px", "temporal_change", "lines_ms",     "ms_frame"};
   table->timeColumn = "lines_ms";
   table->errorColumn = "width_mean_abs_px";
   table->notes = {
-      "width: the summed lines AOV coverage across the square's left edge, per row over the "
-      "middle half of the square; mean and largest |width - requested| over those rows",
+      "width: the summed lines AOV coverage of the first ink a row meets (the square's left "
+      "edge, slanted 7°), per row over the middle quarter of the image, against requested / "
+      "cos 7° (a row crosses the line obliquely); mean and largest difference over those rows",
       "temporal_change: on a flat-shaded cube turning 0.3° per frame (outline and creases), the "
       "mean |coverage change| between consecutive frames over the pixels where either frame has "
-      "ink, averaged over 7 frame pairs (whole-pixel lines that jump would give values near 1)",
+      "ink, averaged over 7 frame pairs",
       "lines_ms: median of FrameStats 'lines' on the square; ms_frame: the whole Render call"};
   struct Setting {
     int height, supersample;
@@ -140,14 +151,17 @@ bool SweepLines(RenderDelegate& delegate, const AccuracyOptions& options, KnobTa
     if (!square->Measure(request, -1, options.repeats, &result, &ms, error, "lines", &linesMs))
       return false;
     const float requested = kWidth * float(s.height) / 1080.0f;
-    const int edge = s.height / 4;  // the square's left edge: a pixel boundary
+    // A row crosses the slanted line over its width / cos(slant).
+    const double acrossRow = requested / std::cos(kSlant * 3.14159265358979 / 180.0);
     double sum = 0, worst = 0;
     int rows = 0;
     for (int y = s.height * 3 / 8; y < s.height * 5 / 8; ++y, ++rows) {
-      float width = 0;
-      for (int x = std::max(0, edge - 16); x < edge + 16; ++x) width += Coverage(result, x, y);
-      sum += std::abs(width - requested);
-      worst = std::max(worst, double(std::abs(width - requested)));
+      int x = 0;  // the first ink from the left: the square's left edge
+      while (x < result.width && Coverage(result, x, y) == 0.0f) ++x;
+      double width = 0;
+      while (x < result.width && Coverage(result, x, y) > 0.0f) width += Coverage(result, x++, y);
+      sum += std::abs(width - acrossRow);
+      worst = std::max(worst, std::abs(width - acrossRow));
     }
     // The turning cube, frame after frame.
     RenderResult previous, current;

@@ -4,10 +4,9 @@
 // nearer one first. Widths are in pixels at the render target's resolution. Runs only on the
 // candidates of pass_line_candidates.frag.glsl (the stencil).
 #include "hds_lighting.glsl"
+#include "pass_line_gbuffer.glsl"
 #include "pass_line_style.glsl"
 
-uniform sampler2D uGeometry;  // xyz: view-space normal, w: view depth (0 = background)
-uniform sampler2D uIds;       // r: material id (-1 = background), g: prim id
 uniform mat4 uProjection;
 uniform mat3 uWorldFromView;  // the view's rotation back to eye-relative world space
 uniform int uOrthographic;
@@ -18,25 +17,6 @@ uniform int uLightCount;
 // x: right edge (type + 8 when the right pixel owns it, 0 = none), y: its width;
 // z, w: the same for the top edge.
 layout(location = 0) out vec4 oSeeds;
-
-LineSample sampleAt(ivec2 q) {
-  LineSample s;
-  ivec2 size = textureSize(uGeometry, 0);
-  if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) {
-    s.depth = 0.0f;  // outside the image: no slope to follow
-    s.normal = vec3(0.0f, 0.0f, 1.0f);
-    s.material = -1.0f;
-    s.prim = 0.0f;
-    return s;
-  }
-  vec4 g = texelFetch(uGeometry, q, 0);
-  s.depth = g.w;
-  s.normal = g.xyz;
-  vec2 ids = texelFetch(uIds, q, 0).rg;
-  s.material = ids.x;
-  s.prim = ids.y;
-  return s;
-}
 
 // The view-space point at pixel q seen at view depth `depth`: the pixel's ray through the
 // projection (x and y are linear in view z for a perspective camera, constant for an
@@ -68,10 +48,10 @@ vec2 edgeSeed(ivec2 a, ivec2 step) {
   ivec2 size = textureSize(uGeometry, 0);
   ivec2 b = a + step;
   if (b.x >= size.x || b.y >= size.y) return vec2(0.0f);  // no line along the image border
-  LineSample sa = sampleAt(a);
-  LineSample sb = sampleAt(a + step);
+  LineSample sa = lineSampleAt(a);
+  LineSample sb = lineSampleAt(a + step);
   LineRelation r =
-      hdsLineRelation(sampleAt(a - step), sa, sb, sampleAt(a + 2 * step), uOrthographic != 0);
+      hdsLineRelation(lineSampleAt(a - step), sa, sb, lineSampleAt(a + 2 * step), uOrthographic != 0);
   if (r.type == HDS_LINE_NONE) return vec2(0.0f);
   bool ownerB = r.nearB;
   LineStyle style = lineStyleOf(ownerB ? sb.material : sa.material);

@@ -16,6 +16,21 @@ layout(location = 1) out vec4 oColor;
 layout(location = 2) out vec4 oLines;  // r: coverage, g: line type
 #endif
 
+// Keeps the line edge between q and q + step (a seed's code and width) when it covers the pixel
+// centred at `centre` more than the best so far.
+void consider(vec2 centre, ivec2 q, ivec2 step, float code, float width, inout float best,
+              inout int bestCode, inout ivec2 edgePixel, inout ivec2 edgeStep) {
+  if (!(code > 0.0f)) return;
+  // The edge's midpoint: q's centre moved half a pixel along `step`.
+  float c = hdsLineCoverage(length(centre - (vec2(q) + 0.5f + 0.5f * vec2(step))), width);
+  if (c > best) {
+    best = c;
+    bestCode = int(code);
+    edgePixel = q;
+    edgeStep = step;
+  }
+}
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(uSeeds, 0);
@@ -29,24 +44,8 @@ void main() {
       ivec2 q = p + ivec2(dx, dy);
       if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
       vec4 s = texelFetch(uSeeds, q, 0);
-      if (s.x > 0.0f) {  // the edge between q and q + (1, 0)
-        float c = hdsLineCoverage(length(centre - vec2(q) - vec2(1.0f, 0.5f)), s.y);
-        if (c > best) {
-          best = c;
-          code = int(s.x);
-          edgePixel = q;
-          edgeStep = ivec2(1, 0);
-        }
-      }
-      if (s.z > 0.0f) {  // the edge between q and q + (0, 1)
-        float c = hdsLineCoverage(length(centre - vec2(q) - vec2(0.5f, 1.0f)), s.w);
-        if (c > best) {
-          best = c;
-          code = int(s.z);
-          edgePixel = q;
-          edgeStep = ivec2(0, 1);
-        }
-      }
+      consider(centre, q, ivec2(1, 0), s.x, s.y, best, code, edgePixel, edgeStep);
+      consider(centre, q, ivec2(0, 1), s.z, s.w, best, code, edgePixel, edgeStep);
     }
   }
   // No discard: llvmpipe tests the stencil before shading only for shaders that cannot discard.

@@ -50,7 +50,7 @@ const char* kRenderUsage =
     "                        crop (the image filled)\n"
     "  --purposes LIST       purposes drawn besides default: any of render, proxy, guide\n"
     "                        (default: render; usdrecord's default is proxy)\n"
-    "  --aov LIST            color,depth,normal,id,position (default: color)\n"
+    "  --aov LIST            color,depth,normal,id,position,lines (default: color)\n"
     "  --supersample N       N×N samples per pixel, box filtered (default: stylized:supersample)\n"
     "  --subdiv N            uniform subdivision level for every mesh (default: settings)\n"
     "  --edge-method M       exact (default) or sparse (the thesis's M samples)\n"

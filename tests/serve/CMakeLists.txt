@@ -5,6 +5,7 @@ foreach(case DemoTest.test_page_shows_a_render_of_the_demo
              DemoTest.test_dragging_the_key_light_changes_the_image_and_relights
              DemoTest.test_ramp_colour_shows_and_undo_restores_the_image_exactly
              DemoTest.test_the_outline_checkbox_turns_the_ink_off_and_undo_brings_it_back
+             DemoTest.test_a_width_curve_loses_its_points_and_undo_restores_them
              DemoTest.test_malformed_messages_and_path_traversal_are_refused
              PaintTest.test_a_boundary_stroke_lights_a_patch_saved_and_rendered_the_same
              ReloadTest.test_a_stage_changed_on_disk_is_reloaded)

@@ -118,6 +118,27 @@ class DemoTest(ServeTestCase):
         wait_until_idle(self.driver)
         self.assertTrue(pixels(self.driver)[2] == before[2], "undo did not restore the ink")
 
+    def test_a_width_curve_loses_its_points_and_undo_restores_them(self):
+        before = pixels(self.driver)
+        self.driver.find_element(By.CSS_SELECTOR, "#prims li[data-path='/Demo/Creature/Geom/Head']").click()
+        fields = "document.querySelectorAll(\"input[type=number][data-input='inputs:lines:widthByLight']\")"
+        wait_for(self.driver, fields + ".length === 4 || null")
+        for remaining in (2, 0):  # two points of two numbers, one click each
+            n = frames(self.driver)
+            self.driver.find_element(
+                By.CSS_SELECTOR, "button.shrink[data-input='inputs:lines:widthByLight']").click()
+            wait_for_new_frame(self.driver, n)
+            wait_for(self.driver, fields + f".length === {remaining} || null")
+        wait_until_idle(self.driver)
+        self.assertTrue(pixels(self.driver)[2] != before[2],
+                        "without the light curve the outline keeps its width")
+        for _ in range(2):
+            n = frames(self.driver)
+            self.click("undo")
+            wait_for_new_frame(self.driver, n)
+        wait_until_idle(self.driver)
+        self.assertTrue(pixels(self.driver)[2] == before[2], "undo did not restore the curve")
+
     def test_malformed_messages_and_path_traversal_are_refused(self):
         replies = self.driver.execute_async_script("""
             const done = arguments[arguments.length - 1];

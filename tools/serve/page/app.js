@@ -40,7 +40,10 @@ function connect() {
     const m = JSON.parse(event.data);
     if (m.type === 'scene') return showScene(m);
     if (m.type === 'frame') return (pendingFrame = m);
-    if (m.type === 'picked') return showPicked(m);
+    if (m.type === 'picked') {
+      hds.sent.delete(m.seq);  // answered: no frame needs to show it
+      return showPicked(m);
+    }
     if (m.type === 'error') { hds.errors.push(m); return log(m.message, true); }
     if (m.type === 'saved') { hds.saved = m; return log(`saved ${m.layer} and ${m.strokes}`); }
     if (m.type === 'reloaded') {
@@ -293,6 +296,32 @@ function control(shaderPath, input) {
       };
       div.append(field);
     });
+    // Arrays grow and shrink by whole elements (a width curve's points, a ramp's positions):
+    // a new element repeats the last one.
+    const elementWidth = { float2: 2, float3: 3, double2: 2, double3: 3 }[base] || 1;
+    if (v.array) {
+      const grow = document.createElement('button');
+      grow.textContent = '+';
+      grow.className = 'grow';
+      grow.dataset.input = input.name;
+      // The panel is asked for again, so that it shows the new number of fields.
+      const reselect = () => send({ type: 'select', prim: hds.picked.prim });
+      grow.onclick = () => {
+        const last = numbers.length ? numbers.slice(-elementWidth) : new Array(elementWidth).fill(0);
+        set({ numbers: numbers.concat(last) });
+        reselect();
+      };
+      const shrink = document.createElement('button');
+      shrink.textContent = '−';
+      shrink.className = 'shrink';
+      shrink.dataset.input = input.name;
+      shrink.disabled = numbers.length === 0;
+      shrink.onclick = () => {
+        set({ numbers: numbers.slice(0, -elementWidth) });
+        reselect();
+      };
+      div.append(grow, shrink);
+    }
     if (numbers.length === 1 && !v.array && base !== 'int' && base !== 'bool') {
       const slider = document.createElement('input');
       slider.type = 'range';

@@ -13,6 +13,7 @@ namespace hds {
 namespace {
 
 constexpr int kMaxLights = 8;
+constexpr int kGuaranteedColorAttachments = 8;  // GL_MAX_COLOR_ATTACHMENTS is at least 8
 
 // The default lights go first, so that the stage's own lights are the ones a full list drops.
 void PlanLights(const RenderIndex& index, const RenderRequest& request, FramePlan* frame,
@@ -76,8 +77,12 @@ void PlanPasses(const RenderIndex& index, const RenderRequest& request, FramePla
   for (const auto& [path, id] : frame->materialIds)
     allToon = allToon && !index.MaterialFor(path).IsLitSphere();
   // The capture holds one surface per pixel: a blended one over another is not relit.
+  // The capture's targets go beside the frame's own: with every AOV and the lines AOV they would
+  // pass the 8 colour attachments GL guarantees, and such a frame is drawn every time.
+  const int attachments = 1 + (frame->Aovs() ? 3 : 0) + (frame->aovLines ? 1 : 0);
   frame->relightable = request.relight && !request.bareLambert && !request.edgeFieldReference &&
-                       allToon && !frame->transparent;
+                       allToon && !frame->transparent &&
+                       attachments + kCaptureTargetCount <= kGuaranteedColorAttachments;
   frame->captureKey = {frame->internalWidth,
                        frame->internalHeight,
                        frame->AovTargets(),

@@ -25,7 +25,7 @@ double FinishAndMeasure(std::chrono::steady_clock::time_point start) {
 
 // Color target formats of the shading pass: color, then the AOVs when asked for, then the
 // surface capture when kept (pass_toon.frag.glsl's locations), then the lines AOV
-// (FramePlan::LinesLocation).
+// (LinesAttachment).
 std::vector<GLenum> ShadeFormats(const FramePlan& frame, bool capture) {
   std::vector<GLenum> formats = {frame.request->precision == ColorPrecision::Float16
                                      ? GLenum(GL_RGBA16F)
@@ -572,7 +572,12 @@ bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
     ImagePass::BindTexture(*program, "uLines", 4,
                            shadeTarget_.ColorTexture(LinesAttachment(shadeTarget_)));
   program->SetUniform("uFactor", frame.factor);
-  resolveTarget_.DrawOnly(std::vector<bool>(resolveTarget_.ColorCount(), true));
+  // The requested AOVs only, as in the shading pass (the resolve target keeps no capture).
+  std::vector<bool> written = {true};
+  if (frame.Aovs())
+    written.insert(written.end(), {frame.aovNormal, frame.aovPosition, frame.aovId});
+  if (frame.aovLines) written.push_back(true);
+  resolveTarget_.DrawOnly(written);
   image_->Run(*program, resolveTarget_);
   return true;
 }

@@ -428,5 +428,50 @@ TEST(Lines, ASlowlyTurningCubeKeepsItsOutlineWidthFromFrameToFrame) {
   EXPECT_LT(flicker, 0.6f) << "a row's outline width jumps from frame to frame";
 }
 
+TEST(Lines, RelitFramesWithTheLinesAovMatchDrawnFrames) {
+  // demo_lighting: only the key light moves, so frame 9 is relit from frame 1's capture, with
+  // the lines AOV after the capture's targets, and a resolve.
+  RenderRequest request = Request(96, 54, 2);
+  RenderRequest drawnRequest = request;
+  drawnRequest.relight = false;
+  Diagnostics diag;
+  auto a = StageRender::FromFile(HDS_SOURCE_DIR "/stages/demo_lighting.usda", diag);
+  auto b = StageRender::FromFile(HDS_SOURCE_DIR "/stages/demo_lighting.usda", diag);
+  ASSERT_TRUE(a && b) << Text(diag);
+  RenderedFrame first, relit, drawn;
+  ASSERT_TRUE(a->Render(1, request, &first)) << Text(a->diagnostics());
+  ASSERT_TRUE(a->Render(9, request, &relit));
+  ASSERT_TRUE(b->Render(9, drawnRequest, &drawn));
+  ASSERT_EQ(relit.stats.passes.front(), "relight");
+  EXPECT_EQ(drawn.stats.passes.front(), "gbuffer");
+  float colour = 0.0f;
+  for (size_t i = 0; i < drawn.result.color.size(); ++i)
+    colour = std::max(colour, std::abs(relit.result.color[i] - drawn.result.color[i]));
+  EXPECT_LE(colour, 1e-6f);
+  EXPECT_EQ(relit.result.lines, drawn.result.lines);
+  EXPECT_GT(std::count_if(drawn.result.lines.begin(), drawn.result.lines.end(),
+                          [](float v) { return v > 0.0f; }),
+            100);
+}
+
+TEST(Lines, EveryAovAndTheLinesAovDrawEveryFrameInsteadOfFailing) {
+  // Colour, the three AOV targets (all exist when one AOV is asked for), the lines AOV and the
+  // capture's four: more than the 8 colour attachments GL guarantees, so the frames are drawn,
+  // not relit, and never fail.
+  RenderRequest request = Request(96, 54, 2);
+  request.SetAov("depth");
+  request.SetAov("id");
+  Diagnostics diag;
+  auto a = StageRender::FromFile(HDS_SOURCE_DIR "/stages/demo_lighting.usda", diag);
+  ASSERT_TRUE(a) << Text(diag);
+  RenderedFrame f;
+  for (double frame : {1.0, 9.0}) {
+    ASSERT_TRUE(a->Render(frame, request, &f)) << Text(a->diagnostics());
+    EXPECT_EQ(f.stats.passes.front(), "gbuffer");
+    EXPECT_FALSE(f.result.lines.empty());
+    EXPECT_FALSE(f.result.id.empty());
+  }
+}
+
 }  // namespace
 }  // namespace hds::test

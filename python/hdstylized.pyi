@@ -130,7 +130,7 @@ class Stage:
     @property
     def layers(self) -> list[str]: ...
 
-Aov = Literal["color", "depth", "normal", "id", "position"]
+Aov = Literal["color", "depth", "normal", "id", "position", "lines"]
 
 class RenderSession:
     """Frames of one stage through the session `hdstylized render` uses."""

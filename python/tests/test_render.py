@@ -38,6 +38,18 @@ def test_shapes_and_dtypes(demo):
     assert session.render(1).keys() == {"color"}
 
 
+def test_the_lines_aov_holds_the_demo_ink(demo):
+    # The demo draws outlines (1), and object (4) and intersection (5) lines (docs/lines.md).
+    # 480x270: the 5 px lines (at 1080 lines) are over a pixel wide.
+    session = hdstylized.RenderSession(demo, resolution=(480, 270))
+    lines = session.render(1, aovs=["lines"])["lines"]
+    assert lines.shape == (270, 480, 2) and lines.dtype == np.float32
+    coverage, types = lines[..., 0], lines[..., 1]
+    assert coverage.min() == 0.0 and coverage.max() == 1.0
+    assert {1.0, 4.0, 5.0} <= set(np.unique(types[coverage > 0]).tolist())
+    assert (types[coverage == 0] == 0).all()
+
+
 def test_pixels_match_the_cli_exr(demo, cli, tmp_path):
     exr = tmp_path / "cli.0001.exr"
     cli("render", "stages/demo.usda", "--frames", "1", "--res", "x".join(map(str, RES)),

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Ink lines against Blender 3.4 EEVEE + Freestyle on the peer scene (../shared/peers/), side by
-# side in one run: Suzanne at subdivision level L, 1280x720, outlines (silhouette, border) and
+# Ink lines against Blender 3.4 EEVEE + Freestyle on the peer scene (tests/data/peers/: the
+# Blender script and its glTF export at level 2), side by side in one run: Suzanne at
+# subdivision level 2, 1280x720, outlines (silhouette, border) and
 # creases at Freestyle's crease angle 134° (ours: creaseAngle 46°), 2 px lines; and each without
 # lines. Blender renders 16 samples; ours renders --supersample 4 (the peer figures' match) and 1
 # (the lines are anti-aliased at one sample). Rounds alternate the renderers; prints each one's
 # median s/frame over frames 2..N.
-# Usage: tools/measure_peer_lines.sh HDSTYLIZED PEERS_DIR [LEVEL] [FRAMES] [ROUNDS]
-# (needs Debian's blender; PEERS_DIR is ../shared/peers)
+# Usage: tools/measure_peer_lines.sh HDSTYLIZED [FRAMES] [ROUNDS]   (needs Debian's blender)
 set -euo pipefail
-hd=$(realpath "${1:?hdstylized binary}"); peers=$(realpath "${2:?peers folder}")
-level=${3:-2}; frames=${4:-6}; rounds=${5:-1}
+hd=$(realpath "${1:?hdstylized binary}")
+peers=$(cd "$(dirname "${BASH_SOURCE[0]}")/../tests/data/peers" && pwd)
+level=2; frames=${2:-6}; rounds=${3:-1}
 out=$(mktemp -d "${TMPDIR:-/tmp}/hds-peer-lines.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 stage="$out/toon_scene_L${level}_lines.usda"
@@ -17,7 +18,7 @@ cat >"$stage" <<USDA
 #usda 1.0
 (
     defaultPrim = "toon_scene_L$level"
-    subLayers = [@$peers/ours/toon_scene_L$level.usda@]
+    subLayers = [@$peers/toon_scene_L${level}_peer.usda@]
 )
 
 over "toon_scene_L$level"
@@ -47,7 +48,7 @@ for round in $(seq "$rounds"); do
     echo "round $round EEVEE ${lines:-(no lines)} L$level s/frame median(2..$frames): $(median $t)"
   done
   for ss in 4 1; do
-    for input in "$stage" "$peers/ours/toon_scene_L$level.usda"; do
+    for input in "$stage" "$peers/toon_scene_L${level}_peer.usda"; do
       "$hd" render "$input" -o "$out/ours_x$ss.####.png" --res 1280x720 --supersample $ss \
         --frames "1-$frames" --camera "/toon_scene_L$level/Camera/Camera" --stats "$out/ours.json" >"$out/ours.log" 2>&1
       t=$(/usr/bin/python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['frames']; print(' '.join(str(sum(x['ms'].values())/1000) for x in f[1:]))" "$out/ours.json")

@@ -73,13 +73,6 @@ void EdgeFieldPass::ClearField(float value) {
   keptRect_ = fieldRect_;
 }
 
-bool EdgeFieldPass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format,
-                           std::string* error) {
-  if (fb.IsValid() && fb.Width() == width && fb.Height() == height && fb.ColorFormat(0) == format)
-    return true;
-  return fb.Create(width, height, {format}, false, error);
-}
-
 bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geometry,
                         GLuint material, int width, int height, float widthPixels,
                         const PixelRect& needed, bool shortcuts, const EdgeFieldSettings& settings,
@@ -87,7 +80,7 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
   passNames_.clear();
   if (!field_.IsValid() || field_.Width() != width || field_.Height() != height)
     fieldValid_ = false;  // a new texture: nothing cleared yet
-  if (!Ensure(field_, width, height, GL_R32F, error)) return false;
+  if (!field_.Ensure(width, height, {GL_R32F}, false, error)) return false;
   const char* vs = "pass_fullscreen.vert.glsl";
   const int radius = int(std::ceil(widthPixels));
   // The field where it is read, and every pixel within its reach (radius + 1 covers the seeds
@@ -117,8 +110,8 @@ bool EdgeFieldPass::Run(ShaderCache& shaders, const ImagePass& image, GLuint geo
                    error);
 
   // The plain passes: every pixel compares its four neighbours and searches its whole window.
-  if (!Ensure(seeds_, width, height, GL_R32F, error) ||
-      !Ensure(rows_, width, height, GL_R32F, error))
+  if (!seeds_.Ensure(width, height, {GL_R32F}, false, error) ||
+      !rows_.Ensure(width, height, {GL_R32F}, false, error))
     return false;
   const GlProgram* seedProgram = shaders.Get(vs, "pass_edge_seeds.frag.glsl", {}, error);
   const GlProgram* rowProgram = shaders.Get(vs, "pass_edge_rows.frag.glsl", {}, error);
@@ -152,8 +145,8 @@ bool EdgeFieldPass::RunFast(ShaderCache& shaders, GLuint geometry, GLuint materi
   if (!seedProgram || !rowProgram || !columnProgram) return false;
   passNames_ = {"edgeSeeds", "edgeRows", "edgeColumns"};
   if (fieldRect_.Empty()) return true;  // cleared to "nothing in reach" already
-  if (!Ensure(seedWords_, (width + 31) / 32, height, GL_R32UI, error) ||
-      !Ensure(rowWords_, width, height, GL_R16UI, error))
+  if (!seedWords_.Ensure((width + 31) / 32, height, {GL_R32UI}, false, error) ||
+      !rowWords_.Ensure(width, height, {GL_R16UI}, false, error))
     return false;
 
   // Seeds: 32 pixels × kSeedRows rows per invocation, over the words covering seedRect.

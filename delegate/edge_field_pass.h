@@ -45,7 +45,6 @@ class EdgeFieldPass {
   const std::vector<std::string>& passNames() const { return passNames_; }
 
  private:
-  bool Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error);
   void ClearField(float value);
   bool RunFast(ShaderCache& shaders, GLuint geometry, GLuint material, int width, int height,
                int radius, const PixelRect& rowRect, const PixelRect& seedRect,

@@ -214,6 +214,14 @@ bool GlFramebuffer::Create(int width, int height, const std::vector<GLenum>& col
   return true;
 }
 
+bool GlFramebuffer::Ensure(int width, int height, const std::vector<GLenum>& colorFormats,
+                           bool withDepth, std::string* error, bool withStencil) {
+  if (IsValid() && width_ == width && height_ == height && formats_ == colorFormats &&
+      (depth_ != 0) == withDepth && stencil_ == withStencil)
+    return true;
+  return Create(width, height, colorFormats, withDepth, error, withStencil);
+}
+
 void GlFramebuffer::Bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);

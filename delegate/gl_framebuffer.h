@@ -32,6 +32,10 @@ class GlFramebuffer {
   // `withStencil` makes the depth texture DEPTH32F_STENCIL8.
   bool Create(int width, int height, const std::vector<GLenum>& colorFormats, bool withDepth,
               std::string* error, bool withStencil = false);
+  // Create, unless this already holds exactly that (then its contents are kept): the targets a
+  // pass keeps from frame to frame.
+  bool Ensure(int width, int height, const std::vector<GLenum>& colorFormats, bool withDepth,
+              std::string* error, bool withStencil = false);
 
   bool IsValid() const { return fbo_ != 0; }
   int Width() const { return width_; }

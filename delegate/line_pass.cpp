@@ -21,20 +21,6 @@ struct ScissorTo {
 
 }  // namespace
 
-bool LinePass::Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error) {
-  if (fb.IsValid() && fb.Width() == width && fb.Height() == height && fb.ColorFormat(0) == format)
-    return true;
-  return fb.Create(width, height, {format}, false, error);
-}
-
-bool LinePass::EnsureWork(int width, int height, const std::vector<GLenum>& formats,
-                          std::string* error) {
-  if (work_.IsValid() && work_.Width() == width && work_.Height() == height &&
-      work_.ColorFormat(1) == formats[1])
-    return true;
-  return work_.Create(width, height, formats, true, error, true);
-}
-
 void LinePass::BindGeometry(const GlProgram& program, const LinePassInputs& in) {
   ImagePass::BindTexture(program, "uGeometry", 0, in.geometry);
   ImagePass::BindTexture(program, "uIds", 1, in.ids);
@@ -64,8 +50,9 @@ bool LinePass::Run(ShaderCache& shaders, const ImagePass& image, const GlFramebu
   lastRect_ = rect;
   const int tilesW = (w + kTile - 1) / kTile, tilesH = (h + kTile - 1) / kTile;
   const std::vector<GLenum> workFormats = {GL_RGBA16F, target.ColorFormat(0), GL_RG32F};
-  if (!EnsureWork(w, h, workFormats, error) || !Ensure(tiles_, tilesW, tilesH, GL_R8, error) ||
-      !Ensure(styles_, int(in.styles.size()), kLineStyleTexels, GL_RGBA32F, error))
+  if (!work_.Ensure(w, h, workFormats, true, error, true) ||
+      !tiles_.Ensure(tilesW, tilesH, {GL_R8}, false, error) ||
+      !styles_.Ensure(int(in.styles.size()), kLineStyleTexels, {GL_RGBA32F}, false, error))
     return false;
   UploadStyles(in.styles);
 

@@ -45,8 +45,6 @@ class LinePass {
            const LinePassInputs& inputs, std::string* error);
 
  private:
-  bool Ensure(GlFramebuffer& fb, int width, int height, GLenum format, std::string* error);
-  bool EnsureWork(int width, int height, const std::vector<GLenum>& formats, std::string* error);
   static void BindGeometry(const GlProgram& program, const LinePassInputs& in);
   void UploadStyles(const std::vector<sl::LineStyle>& styles);
 

@@ -39,17 +39,6 @@ std::vector<GLenum> ShadeFormats(const FramePlan& frame, bool capture) {
 // The lines AOV is the last attachment of the shading and resolve targets (ShadeFormats).
 int LinesAttachment(const GlFramebuffer& target) { return target.ColorCount() - 1; }
 
-bool EnsureTarget(GlFramebuffer& fb, int w, int h, const std::vector<GLenum>& formats, bool depth,
-                  std::string* error, bool stencil = false) {
-  if (fb.IsValid() && fb.Width() == w && fb.Height() == h &&
-      fb.ColorCount() == int(formats.size())) {
-    bool same = true;
-    for (size_t i = 0; i < formats.size(); ++i) same = same && fb.ColorFormat(int(i)) == formats[i];
-    if (same && (fb.DepthTexture() != 0) == depth && fb.HasStencil() == stencil) return true;
-  }
-  return fb.Create(w, h, formats, depth, error, stencil);
-}
-
 // The camera uniforms of pass_view.glsl. Positions are drawn relative to the eye, so the eye
 // is the origin.
 void SetViewUniforms(const GlProgram& program, const glm::mat4& viewRotation, bool orthographic) {
@@ -227,8 +216,7 @@ bool RenderDelegate::DrawGeometryBuffer(const RenderIndex& index, const FramePla
   // Lines tell prims apart too: the material target holds the prim ids beside the material's.
   const std::vector<GLenum> formats = {GL_RGBA32F,
                                        frame.lines ? GLenum(GL_RG32F) : GLenum(GL_R32F)};
-  if (!EnsureTarget(geometryBuffer_, frame.internalWidth, frame.internalHeight, formats, true,
-                    error))
+  if (!geometryBuffer_.Ensure(frame.internalWidth, frame.internalHeight, formats, true, error))
     return false;
   const GlProgram* program =
       shaders_->Get("pass_mesh.vert.glsl", "pass_gbuffer.frag.glsl", {}, error);
@@ -371,8 +359,8 @@ const GlProgram* RenderDelegate::BindMaterial(const RenderIndex& index,
 
 bool RenderDelegate::DrawShading(const RenderIndex& index, const FramePlan& frame,
                                  Diagnostics& diag, FrameStats& stats, std::string* error) {
-  if (!EnsureTarget(shadeTarget_, frame.internalWidth, frame.internalHeight,
-                    ShadeFormats(frame, frame.capture), true, error, frame.capture))
+  if (!shadeTarget_.Ensure(frame.internalWidth, frame.internalHeight,
+                           ShadeFormats(frame, frame.capture), true, error, frame.capture))
     return false;
   shadeTarget_.Bind();
   std::vector<bool> written = frame.Written();
@@ -550,8 +538,7 @@ bool RenderDelegate::DrawLines(const RenderIndex& index, const FramePlan& frame,
 }
 
 bool RenderDelegate::Resolve(const FramePlan& frame, std::string* error) {
-  if (!EnsureTarget(resolveTarget_, frame.width, frame.height, ShadeFormats(frame, false), false,
-                    error))
+  if (!resolveTarget_.Ensure(frame.width, frame.height, ShadeFormats(frame, false), false, error))
     return false;
   std::vector<std::string> defines;
   if (frame.Aovs()) defines.push_back("HDS_AOVS");
